@@ -1,0 +1,72 @@
+# Makefile: the driveline toolkit.  One non-recursive file; config.mk has
+# the knobs.  Targets:
+#   make            library, tools (build/bin)
+#   make check      the whole test suite, plain and under ASan+UBSan (TAP)
+#   make headline   the embedded default case (README)
+#   make figures    every figure of docs/ (long: minutes to hours)
+#   make tables     every table of docs/
+#   make bench      benchmarks against the SciPy peers
+#   make install    PREFIX=/usr/local DESTDIR=
+include config.mk
+
+.DELETE_ON_ERROR:
+.SUFFIXES:
+
+BUILD ?= build
+LIB_SRC   := $(wildcard lib/*.c)
+TOOL_SRC  := $(wildcard tools/*.c)
+TEST_SRC  := $(wildcard tests/unit/*.c)
+LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
+TOOLS     := $(TOOL_SRC:tools/%.c=$(BUILD)/bin/%)
+TESTS     := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
+LIBDL     := $(BUILD)/libdl.a
+DEPS      := $(LIB_OBJ:.o=.d) $(TOOL_SRC:tools/%.c=$(BUILD)/tools/%.d) $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/unit/%.d)
+
+all: $(TOOLS)
+tests: $(TESTS)
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS_ALL) $(CFLAGS_ALL) -MMD -MP -c $< -o $@
+
+$(LIBDL): $(LIB_OBJ)
+	@rm -f $@
+	$(AR) rcs $@ $^
+
+$(BUILD)/bin/%: $(BUILD)/tools/%.o $(LIBDL)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) $< $(LIBDL) $(LDLIBS_ALL) -o $@
+
+$(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(BUILD)/tests/unit/tap.o $(LIBDL)
+	@mkdir -p $(@D)
+	$(CC) $(LDFLAGS_ALL) $< $(BUILD)/tests/unit/tap.o $(LIBDL) $(LDLIBS_ALL) -o $@
+
+$(BUILD)/tests/unit/tap.o: tests/tap.c tests/tap.h
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS_ALL) -Itests $(CFLAGS_ALL) -c $< -o $@
+$(BUILD)/tests/unit/%.o: tests/unit/%.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS_ALL) -Itests $(CFLAGS_ALL) -MMD -MP -c $< -o $@
+# tap.c is not a test program
+TESTS := $(filter-out $(BUILD)/tests/tap,$(TESTS))
+
+# The whole suite: plain build, then the same under AddressSanitizer and
+# UndefinedBehaviorSanitizer.  TAP through prove.
+check: all tests
+	$(MAKE) BUILD=build/san SAN=1 all tests
+	tests/run build build/san
+
+headline: all
+	scripts/headline
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
+	install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin
+	for m in docs/man/*.1; do [ -f "$$m" ] && install -m 644 "$$m" $(DESTDIR)$(PREFIX)/share/man/man1; done; true
+
+clean:
+	rm -rf build
+
+.PHONY: all tests check headline install clean figures tables bench
+-include $(DEPS)
+-include mk/*.mk

@@ -1,0 +1,21 @@
+# config.mk: compiler, flags and libraries.  Override on the command line,
+# e.g. make CC=clang OPT=-O0, or make BUILD=build/san SAN=1.
+VERSION  = 0.1.0
+PREFIX  ?= /usr/local
+DESTDIR ?=
+CC      ?= cc
+OPT     ?= -O2 -march=x86-64-v2
+WARN     = -Wall -Wextra -Wshadow -Wno-unused-parameter -Wmissing-prototypes -Wno-format-truncation
+PKGS     = fftw3 gsl lapacke lapack
+# SUNDIALS 6.4.1 (Debian libsundials-dev) ships no pkg-config file.
+SUNDIALS_LIBS = -lsundials_cvode -lsundials_arkode -lsundials_nvecserial \
+                -lsundials_sunlinsoldense -lsundials_sunmatrixdense \
+                -lsundials_sunnonlinsolfixedpoint
+CPPFLAGS_ALL = -Ilib -DDL_VERSION='"$(VERSION)"' $(shell pkg-config --cflags $(PKGS))
+LDLIBS_ALL   = $(SUNDIALS_LIBS) $(shell pkg-config --libs $(PKGS)) -lm
+ifeq ($(SAN),1)
+OPT      = -O1 -g -fno-omit-frame-pointer
+SANFLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined
+endif
+CFLAGS_ALL  = -std=c11 -D_POSIX_C_SOURCE=200809L $(OPT) -g $(WARN) $(SANFLAGS) $(CFLAGS)
+LDFLAGS_ALL = $(SANFLAGS) $(LDFLAGS)

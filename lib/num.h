@@ -1,0 +1,28 @@
+/* num.h: strict number parsing and round-trip number output.
+ *
+ * No tool calls setlocale(), so the process stays in the "C" locale and
+ * strtod()/printf() use '.' whatever LANG or LC_NUMERIC say.  That is the
+ * whole of our locale handling, and tests/cli.sh checks it with a comma
+ * locale in the environment.
+ */
+#ifndef DL_NUM_H
+#define DL_NUM_H
+
+#include <stddef.h>
+
+/* Parse all of s as a finite double.  Leading/trailing blanks are allowed,
+ * anything else (empty, "1.5x", "nan", "inf", overflow) returns -1. */
+int dl_parse_double(const char *s, double *out);
+
+/* Parse all of s as a decimal long; -1 on anything else or overflow. */
+int dl_parse_long(const char *s, long *out);
+
+/* Parse a comma-separated list of finite doubles ("1,2,3") into out[0..max);
+ * returns the count, or -1 on a bad item or more than max items. */
+int dl_parse_list(const char *s, double *out, int max);
+
+/* Write x into buf (at least 32 bytes) with `digits` significant digits
+ * (17 round-trips every double); returns the length. */
+int dl_format_double(char *buf, double x, int digits);
+
+#endif

@@ -1,0 +1,171 @@
+/* params.c: see params.h. */
+#define _GNU_SOURCE
+#include "params.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "num.h"
+
+int dl_params_init(dl_params *p, const dl_param_spec *spec, int n, dl_err *e)
+{
+	p->spec = spec;
+	p->n = n;
+	p->val = malloc(n * sizeof *p->val);
+	p->from = malloc(n * sizeof *p->from);
+	if (!p->val || !p->from) {
+		free(p->val);
+		free(p->from);
+		return dl_err_set(e, DL_ENOMEM, "out of memory");
+	}
+	for (int i = 0; i < n; i++) {
+		p->val[i] = spec[i].def;
+		strcpy(p->from[i], "default");
+	}
+	return DL_OK;
+}
+
+void dl_params_free(dl_params *p)
+{
+	free(p->val);
+	free(p->from);
+	p->val = NULL;
+	p->from = NULL;
+}
+
+int dl_params_index(const dl_params *p, const char *key)
+{
+	for (int i = 0; i < p->n; i++)
+		if (strcmp(p->spec[i].key, key) == 0)
+			return i;
+	return -1;
+}
+
+static int in_range(const dl_param_spec *s, double v)
+{
+	if ((s->flags & DL_P_GT) ? !(v > s->lo) : !(v >= s->lo))
+		return 0;
+	if ((s->flags & DL_P_LT) ? !(v < s->hi) : !(v <= s->hi))
+		return 0;
+	return 1;
+}
+
+static int range_error(const dl_param_spec *s, double v, const char *where, dl_err *e)
+{
+	return dl_err_set(e, DL_EDATA, "%s: %s = %g is outside its range %s%g, %g%s%s%s", where, s->key, v,
+	                  (s->flags & DL_P_GT) ? "(" : "[", s->lo, s->hi, (s->flags & DL_P_LT) ? ")" : "]",
+	                  s->unit[0] ? " " : "", s->unit);
+}
+
+int dl_params_set(dl_params *p, const char *key, double v, const char *from, dl_err *e)
+{
+	int i = dl_params_index(p, key);
+	if (i < 0)
+		return dl_err_set(e, DL_EUSAGE, "%s: unknown parameter '%s'", from, key);
+	if (!isfinite(v) || !in_range(&p->spec[i], v))
+		return range_error(&p->spec[i], v, from, e);
+	p->val[i] = v;
+	snprintf(p->from[i], sizeof p->from[i], "%s", from);
+	return DL_OK;
+}
+
+/* One "key = value" assignment found at where; code for unknown keys. */
+static int assign(dl_params *p, char *key, char *val, const char *where, int unknown_code, dl_err *e)
+{
+	double v;
+	int i = dl_params_index(p, key);
+	if (i < 0)
+		return dl_err_set(e, unknown_code, "%s: unknown parameter '%s'", where, key);
+	if (dl_parse_double(val, &v) != 0)
+		return dl_err_set(e, DL_EDATA, "%s: %s: '%s' is not a finite number", where, key, val);
+	if (!in_range(&p->spec[i], v))
+		return range_error(&p->spec[i], v, where, e);
+	p->val[i] = v;
+	snprintf(p->from[i], sizeof p->from[i], "%s", where);
+	return DL_OK;
+}
+
+static char *trim(char *s)
+{
+	char *e;
+	while (*s == ' ' || *s == '\t')
+		s++;
+	e = s + strlen(s);
+	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\n' || e[-1] == '\r'))
+		*--e = '\0';
+	return s;
+}
+
+int dl_params_load(dl_params *p, const char *path, dl_err *e)
+{
+	FILE *f = fopen(path, "r");
+	char *buf = NULL, where[96];
+	size_t cap = 0;
+	long line = 0;
+	int code = DL_OK;
+	unsigned char *seen;
+
+	if (!f)
+		return dl_err_set(e, DL_EDATA, "%s: cannot open parameter file: %s", path, strerror(errno));
+	seen = calloc(p->n, 1);
+	if (!seen) {
+		fclose(f);
+		return dl_err_set(e, DL_ENOMEM, "out of memory");
+	}
+	while (code == DL_OK && getline(&buf, &cap, f) >= 0) {
+		char *s, *hash, *eq, *key;
+		line++;
+		snprintf(where, sizeof where, "%s:%ld", path, line);
+		if ((hash = strchr(buf, '#')))
+			*hash = '\0';
+		s = trim(buf);
+		if (*s == '\0')
+			continue;
+		if (!(eq = strchr(s, '='))) {
+			code = dl_err_set(e, DL_EDATA, "%s: expected 'key = value', got '%s'", where, s);
+			break;
+		}
+		*eq = '\0';
+		key = trim(s);
+		int i = dl_params_index(p, key);
+		if (i >= 0 && seen[i]) {
+			code = dl_err_set(e, DL_EDATA, "%s: %s given twice in this file (first at line %s)", where, key,
+			                  strrchr(p->from[i], ':') + 1);
+			break;
+		}
+		code = assign(p, key, trim(eq + 1), where, DL_EDATA, e);
+		if (code == DL_OK)
+			seen[i] = 1;
+	}
+	if (code == DL_OK && ferror(f))
+		code = dl_err_set(e, DL_EIO, "%s: read error", path);
+	free(seen);
+	free(buf);
+	fclose(f);
+	return code;
+}
+
+int dl_params_set_arg(dl_params *p, const char *kv, dl_err *e)
+{
+	char *s = strdup(kv), *eq;
+	int code;
+	if (!s)
+		return dl_err_set(e, DL_ENOMEM, "out of memory");
+	if (!(eq = strchr(s, '='))) {
+		free(s);
+		return dl_err_set(e, DL_EUSAGE, "--set %s: expected key=value", kv);
+	}
+	*eq = '\0';
+	code = assign(p, trim(s), trim(eq + 1), "--set", DL_EUSAGE, e);
+	free(s);
+	return code;
+}
+
+double dl_params_get(const dl_params *p, const char *key)
+{
+	int i = dl_params_index(p, key);
+	return i < 0 ? NAN : p->val[i];
+}

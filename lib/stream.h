@@ -1,0 +1,96 @@
+/* stream.h: the numeric text streams every tool reads and writes.
+ *
+ * Format (docs/streams.md):
+ *
+ *   # tool = simulate                 provenance, "# key = value"
+ *   # delta0_deg = 15
+ *   # columns: t[s] phi[rad] ...      column names with units
+ *   0 0 0 ...                         one record a line, blanks or tabs
+ *                                     a blank line ends a block,
+ *                                     two blank lines end a data set
+ *
+ * The reader keeps every "# key = value" line met before the first record
+ * (the header), and the "# columns:" line.  Comment lines among the records
+ * are skipped.  A record with a field that is not a finite number, or with a
+ * field count other than the header's, is an error naming file and line.
+ *
+ * The writer sends to stdout, or to a file given with -o: then it writes to a
+ * temporary file beside it and renames it into place only when the tool
+ * closes it with success, so a failed run never leaves a partial file.
+ */
+#ifndef DL_STREAM_H
+#define DL_STREAM_H
+
+#include <stdio.h>
+
+#include "err.h"
+
+#define DL_MAX_COLS 256
+
+typedef struct dl_reader dl_reader;
+
+/* Open path for reading ("-" or NULL: stdin) and read its header up to the
+ * first record.  Returns NULL and fills e on failure. */
+dl_reader *dl_reader_open(const char *path, dl_err *e);
+void dl_reader_free(dl_reader *r);
+
+/* Next record into row[0..ncols).  Returns 1 for a record, 0 at end of
+ * input, -1 on error (e filled, with file and line).  *blank (may be NULL)
+ * receives the number of blank lines just before this record. */
+int dl_reader_next(dl_reader *r, double *row, int *blank, dl_err *e);
+
+int dl_reader_ncols(const dl_reader *r);
+const char *dl_reader_name(const dl_reader *r);   /* file name or "stdin" */
+long dl_reader_line(const dl_reader *r);          /* line of the last record */
+/* Column name (without unit) and unit ("" when none). */
+const char *dl_reader_col(const dl_reader *r, int i);
+const char *dl_reader_unit(const dl_reader *r, int i);
+/* Index of the column called name, or -1 (then e says which columns exist). */
+int dl_reader_find_col(const dl_reader *r, const char *name, dl_err *e);
+/* Header value for key, or NULL. */
+const char *dl_reader_meta(const dl_reader *r, const char *key);
+/* Header value for key as a finite double; DL_EDATA when missing or bad. */
+int dl_reader_meta_double(const dl_reader *r, const char *key, double *v, dl_err *e);
+int dl_reader_nmeta(const dl_reader *r);
+void dl_reader_meta_at(const dl_reader *r, int i, const char **key, const char **val);
+
+/* A whole stream in memory: nrows x ncols, row-major; block[i] counts the
+ * blank lines before row i (0 for rows inside a block). */
+typedef struct dl_table {
+	long nrows, cap;
+	int ncols;
+	double *v;
+	int *blank;
+	dl_reader *r;  /* header, names and units stay available */
+} dl_table;
+
+int dl_table_read(const char *path, dl_table *t, dl_err *e);
+void dl_table_free(dl_table *t);
+static inline double dl_table_at(const dl_table *t, long i, int j)
+{
+	return t->v[i * t->ncols + j];
+}
+
+typedef struct dl_writer dl_writer;
+
+/* path NULL or "-": stdout.  digits: significant digits (17 round-trips). */
+dl_writer *dl_writer_open(const char *path, int digits, dl_err *e);
+void dl_writer_meta(dl_writer *w, const char *key, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+void dl_writer_meta_double(dl_writer *w, const char *key, double v);
+/* Copy every header line of r (except its columns) as provenance of an
+ * upstream tool, each key prefixed with prefix (e.g. "in."), or as is if
+ * prefix is NULL. */
+void dl_writer_meta_from(dl_writer *w, const dl_reader *r, const char *prefix);
+/* "t[s] phi[rad] ..." */
+void dl_writer_columns(dl_writer *w, const char *spec);
+void dl_writer_comment(dl_writer *w, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+void dl_writer_row(dl_writer *w, const double *v, int n);
+void dl_writer_blank(dl_writer *w, int nlines);
+FILE *dl_writer_file(dl_writer *w);
+/* ok != 0: flush, check, rename into place; returns DL_OK or DL_EIO.
+ * ok == 0: discard a -o file.  Frees w either way. */
+int dl_writer_close(dl_writer *w, int ok, dl_err *e);
+
+#endif
