@@ -1,0 +1,68 @@
+/* setup.c: see setup.h. */
+#include "setup.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+int dl_setup_add_pfile(dl_setup *s, const char *path, dl_err *e)
+{
+	if (s->npfile == DL_SETUP_MAX)
+		return dl_err_set(e, DL_EUSAGE, "-p: at most %d parameter files", DL_SETUP_MAX);
+	s->pfile[s->npfile++] = path;
+	return DL_OK;
+}
+
+int dl_setup_add_set(dl_setup *s, const char *kv, dl_err *e)
+{
+	if (s->nset == DL_SETUP_MAX)
+		return dl_err_set(e, DL_EUSAGE, "--set: at most %d overrides", DL_SETUP_MAX);
+	if (!strchr(kv, '='))
+		return dl_err_set(e, DL_EUSAGE, "--set %s: expected key=value", kv);
+	s->set[s->nset++] = kv;
+	return DL_OK;
+}
+
+int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e)
+{
+	const char *name = s->model ? s->model : "3dof";
+	const dl_model_def *def = dl_model_find(name);
+	int code;
+
+	if (!def)
+		return dl_err_set(e, DL_EUSAGE, "--model %s: unknown model (2dof, 3dof)", name);
+	if ((code = dl_params_init(p, dl_model_param_spec, dl_model_nparams, e)) != DL_OK)
+		return code;
+	for (int i = 0; i < s->npfile; i++)
+		if ((code = dl_params_load(p, s->pfile[i], e)) != DL_OK)
+			goto fail;
+	for (int i = 0; i < s->nset; i++)
+		if ((code = dl_params_set_arg(p, s->set[i], e)) != DL_OK)
+			goto fail;
+	if ((code = dl_model_init(m, def, p, e)) != DL_OK)
+		goto fail;
+	return DL_OK;
+fail:
+	dl_params_free(p);
+	return code;
+}
+
+void dl_setup_write_header(dl_writer *w, const dl_params *p, const dl_model *m)
+{
+	char b[64];
+	dl_writer_meta(w, "model", "%s", m->def->name);
+	for (int i = 0; i < p->n; i++) {
+		if (isnan(p->val[i]))
+			snprintf(b, sizeof b, "derived");
+		else
+			snprintf(b, sizeof b, "%.17g", p->val[i]);
+		dl_writer_meta(w, p->spec[i].key, "%s", b);
+	}
+	dl_writer_comment(w, "derived: m = %.10g kg, mL = %.10g kg, Js = %.10g kg m^2, JL = %.10g kg m^2, Is = %.10g kg m^2",
+	                  m->p.m, m->p.mL, m->p.Js, m->p.JL, m->p.Is);
+	dl_writer_comment(w, "derived: kt = %.10g N m/rad, cL = %.10g N s/m, m_delta = %.10g kg m^2, T_Lc = %.10g N m",
+	                  m->p.kt, m->p.cL, m->p.mdelta, m->p.TLc);
+	dl_writer_meta_double(w, "derived.kt", m->p.kt);
+	dl_writer_meta_double(w, "derived.m_delta", m->p.mdelta);
+	dl_writer_meta_double(w, "derived.J_rigid", dl_model_rigid_inertia(m));
+}

@@ -1,0 +1,32 @@
+/* setup.h: what every driveline tool does with -p FILE, --set key=value and
+ * --model NAME: stack the parameter files, apply the overrides, build the
+ * model, and write the resulting values into a stream header. */
+#ifndef DL_SETUP_H
+#define DL_SETUP_H
+
+#include "model.h"
+#include "stream.h"
+
+#define DL_SETUP_MAX 64
+
+typedef struct dl_setup {
+	const char *model;                 /* "3dof" unless set */
+	const char *pfile[DL_SETUP_MAX];   /* -p, in order */
+	int npfile;
+	const char *set[DL_SETUP_MAX];     /* --set, in order */
+	int nset;
+} dl_setup;
+
+/* Collect one option; DL_EUSAGE when there are too many. */
+int dl_setup_add_pfile(dl_setup *s, const char *path, dl_err *e);
+int dl_setup_add_set(dl_setup *s, const char *kv, dl_err *e);
+
+/* Load files, then overrides, into p (initialised here; free with
+ * dl_params_free) and build m.  Errors name file:line:key or --set. */
+int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e);
+
+/* "# model = 3dof", every parameter with where it came from, and the
+ * derived quantities. */
+void dl_setup_write_header(dl_writer *w, const dl_params *p, const dl_model *m);
+
+#endif

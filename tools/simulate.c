@@ -1,0 +1,281 @@
+/* simulate: time response of the torque-driven misaligned Cardan driveline.
+ *
+ * Synopsis
+ *   simulate [--model 2dof|3dof] [-p FILE]... [--set key=value]...
+ *            [--torque NM | --accel A] [--no-compensation]
+ *            [--delta-init-deg D] [--twist-init-deg P] [--speed-init W]
+ *            [--t-end S] [--rate HZ] [--rtol R] [--atol A]
+ *            [--method cvode-adams|cvode-bdf|arkode-erk] [--max-steps N]
+ *            [--digits N] [--stats] [--progress] [-o FILE]
+ *
+ * The maths (docs/model.md): Lagrange's equations of the 3-DOF model
+ * q = (phi, delta, twist) or the 2-DOF model q = (phi, twist), delta
+ * prescribed, under a constant drive torque Tm = T0 - T_Lc (seed eq. 3.6;
+ * T0 from --torque, or --accel a: T0 = a (J1 + J2 + J3)) against the load
+ * T_L = -Dg dthetaL + T_Lc.  delta0(t) = delta0 + delta0_rate t.
+ *
+ * Output columns (SI, radians), one row per sample at t = i / rate:
+ *   t phi dphi delta ddelta twist dtwist thetaL dthetaL Tm TL
+ *   deltah delta0 T V Pin Pload Pdiss
+ * delta is the full misalignment, deltah = delta - delta0(t); T, V kinetic
+ * and potential energy; Pin = Tm dphi, Pload = TL dthetaL, Pdiss = 2 D.
+ *
+ * Example
+ *   simulate -p datasets/params/supercritical.par --set delta0_deg=15 \
+ *            --torque 31.168 --t-end 60 | stft -c dthetaL > spec.txt
+ */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "num.h"
+#include "setup.h"
+#include "sim.h"
+#include "stream.h"
+
+static const char *prog = "simulate";
+
+typedef struct {
+	dl_setup setup;
+	int have_torque, have_accel, compensate, stats, digits;
+	double torque, accel;
+	dl_sim_opts sim;
+	const char *out;
+} options;
+
+static void usage(FILE *f)
+{
+	fprintf(f,
+	        "usage: %s [options]\n"
+	        "Time response of the torque-driven misaligned Cardan driveline.\n\n"
+	        "  --model 2dof|3dof       model (default 3dof)\n"
+	        "  -p, --params FILE       parameter file (several stack, later wins)\n"
+	        "  -s, --set KEY=VALUE     override one parameter\n"
+	        "  --torque NM             constant drive torque T0 [N m] (default 31.168, the seed's)\n"
+	        "  --accel A               T0 = A (J1+J2+J3): torque accelerating the rigid driveline at A rad/s^2\n"
+	        "  --no-compensation       Tm = T0 (default Tm = T0 - T_Lc, seed eq. 3.6)\n"
+	        "  --delta-init-deg D      delta(0) (3-DOF; default delta0)\n"
+	        "  --twist-init-deg P      twist(0) (default twist0)\n"
+	        "  --speed-init W          initial input speed [rad/s] (default 0)\n"
+	        "  --t-end S               end time [s] (default 60)\n"
+	        "  --rate HZ               samples per second (default 1000)\n"
+	        "  --rtol R, --atol A      integrator tolerances (default 1e-9, 1e-9)\n"
+	        "  --method M              cvode-adams (default), cvode-bdf, arkode-erk\n"
+	        "  --max-steps N           steps allowed between two samples (default 100000)\n"
+	        "  --digits N              significant digits of the output (default 17)\n"
+	        "  --stats                 integrator statistics on stderr\n"
+	        "  --progress              progress on stderr (default when stderr is a terminal)\n"
+	        "  -o, --output FILE       write to FILE (default stdout)\n"
+	        "  -h, --help, --version\n"
+	        "Parameters: see docs/model.md and datasets/params/*.par.\n",
+	        prog);
+}
+
+enum { O_MODEL = 256, O_TORQUE, O_ACCEL, O_NOCOMP, O_DINIT, O_TINIT, O_SINIT, O_TEND, O_RATE, O_RTOL, O_ATOL,
+       O_METHOD, O_MAXSTEPS, O_DIGITS, O_STATS, O_PROGRESS, O_VERSION };
+
+static int num_opt(const char *name, const char *arg, double *v, int *bad)
+{
+	if (dl_parse_double(arg, v) != 0) {
+		fprintf(stderr, "%s: --%s '%s': not a finite number\n", prog, name, arg);
+		(*bad)++;
+		return -1;
+	}
+	return 0;
+}
+
+static int parse(int argc, char **argv, options *o)
+{
+	static const struct option lo[] = {
+		{"model", 1, 0, O_MODEL}, {"params", 1, 0, 'p'}, {"set", 1, 0, 's'}, {"torque", 1, 0, O_TORQUE},
+		{"accel", 1, 0, O_ACCEL}, {"no-compensation", 0, 0, O_NOCOMP}, {"delta-init-deg", 1, 0, O_DINIT},
+		{"twist-init-deg", 1, 0, O_TINIT}, {"speed-init", 1, 0, O_SINIT}, {"t-end", 1, 0, O_TEND},
+		{"rate", 1, 0, O_RATE}, {"rtol", 1, 0, O_RTOL}, {"atol", 1, 0, O_ATOL}, {"method", 1, 0, O_METHOD},
+		{"max-steps", 1, 0, O_MAXSTEPS}, {"digits", 1, 0, O_DIGITS}, {"stats", 0, 0, O_STATS},
+		{"progress", 0, 0, O_PROGRESS}, {"output", 1, 0, 'o'}, {"help", 0, 0, 'h'},
+		{"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
+	int c, bad = 0;
+	double v;
+	dl_err e;
+	long l;
+
+	memset(o, 0, sizeof *o);
+	o->compensate = 1;
+	o->torque = 31.168;
+	o->digits = 17;
+	o->sim.t_end = 60;
+	o->sim.rate = 1000;
+	o->sim.delta_init = o->sim.twist_init = NAN;
+	o->sim.integ.method = DL_CVODE_ADAMS;
+	o->sim.integ.rtol = 1e-9;
+	o->sim.integ.atol = 1e-9;
+	o->sim.integ.erk_table = -1;
+	o->sim.progress = isatty(2);
+	o->sim.prog = prog;
+	while ((c = getopt_long(argc, argv, "p:s:o:h", lo, NULL)) != -1) {
+		switch (c) {
+		case O_MODEL: o->setup.model = optarg; break;
+		case 'p':
+			if (dl_setup_add_pfile(&o->setup, optarg, &e))
+				fprintf(stderr, "%s: %s\n", prog, e.msg), bad++;
+			break;
+		case 's':
+			if (dl_setup_add_set(&o->setup, optarg, &e))
+				fprintf(stderr, "%s: %s\n", prog, e.msg), bad++;
+			break;
+		case O_TORQUE:
+			if (num_opt("torque", optarg, &o->torque, &bad) == 0)
+				o->have_torque = 1;
+			break;
+		case O_ACCEL:
+			if (num_opt("accel", optarg, &o->accel, &bad) == 0)
+				o->have_accel = 1;
+			break;
+		case O_NOCOMP: o->compensate = 0; break;
+		case O_DINIT:
+			if (num_opt("delta-init-deg", optarg, &v, &bad) == 0) {
+				if (!(fabs(v) < 90))
+					fprintf(stderr, "%s: --delta-init-deg %s: must be within (-90, 90)\n", prog, optarg), bad++;
+				o->sim.delta_init = v * M_PI / 180;
+			}
+			break;
+		case O_TINIT:
+			if (num_opt("twist-init-deg", optarg, &v, &bad) == 0)
+				o->sim.twist_init = v * M_PI / 180;
+			break;
+		case O_SINIT: num_opt("speed-init", optarg, &o->sim.speed_init, &bad); break;
+		case O_TEND:
+			if (num_opt("t-end", optarg, &o->sim.t_end, &bad) == 0 && !(o->sim.t_end > 0))
+				fprintf(stderr, "%s: --t-end %s: must be positive\n", prog, optarg), bad++;
+			break;
+		case O_RATE:
+			if (num_opt("rate", optarg, &o->sim.rate, &bad) == 0 && !(o->sim.rate > 0))
+				fprintf(stderr, "%s: --rate %s: must be positive\n", prog, optarg), bad++;
+			break;
+		case O_RTOL:
+			if (num_opt("rtol", optarg, &o->sim.integ.rtol, &bad) == 0 &&
+			    !(o->sim.integ.rtol >= 1e-15 && o->sim.integ.rtol < 1))
+				fprintf(stderr, "%s: --rtol %s: must be in [1e-15, 1)\n", prog, optarg), bad++;
+			break;
+		case O_ATOL:
+			if (num_opt("atol", optarg, &o->sim.integ.atol, &bad) == 0 && !(o->sim.integ.atol > 0))
+				fprintf(stderr, "%s: --atol %s: must be positive\n", prog, optarg), bad++;
+			break;
+		case O_METHOD:
+			if (dl_integ_method_parse(optarg, &o->sim.integ.method) != 0)
+				fprintf(stderr, "%s: --method %s: use cvode-adams, cvode-bdf or arkode-erk\n", prog, optarg), bad++;
+			break;
+		case O_MAXSTEPS:
+			if (dl_parse_long(optarg, &l) != 0 || l < 1)
+				fprintf(stderr, "%s: --max-steps %s: must be a positive integer\n", prog, optarg), bad++;
+			else
+				o->sim.integ.max_steps = l;
+			break;
+		case O_DIGITS:
+			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
+				fprintf(stderr, "%s: --digits %s: must be 1..17\n", prog, optarg), bad++;
+			else
+				o->digits = (int)l;
+			break;
+		case O_STATS: o->stats = 1; break;
+		case O_PROGRESS: o->sim.progress = 1; break;
+		case 'o': o->out = optarg; break;
+		case 'h': usage(stdout); exit(0);
+		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
+		default: bad++; break;
+		}
+	}
+	if (optind < argc)
+		fprintf(stderr, "%s: unexpected argument '%s'\n", prog, argv[optind]), bad++;
+	if (o->have_torque && o->have_accel)
+		fprintf(stderr, "%s: --torque and --accel exclude each other\n", prog), bad++;
+	if (!o->have_accel)
+		o->have_torque = 1;
+	if (o->sim.t_end * o->sim.rate > 1e9)
+		fprintf(stderr, "%s: --t-end times --rate is over 1e9 samples\n", prog), bad++;
+	if (bad)
+		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
+	return bad ? DL_EUSAGE : DL_OK;
+}
+
+typedef struct {
+	dl_writer *w;
+	const dl_model *m;
+	const dl_sim_opts *o;
+	double row[32];
+} sink_ctx;
+
+static int sink(double t, const double *y, const dl_model_aux *aux, void *user)
+{
+	sink_ctx *s = user;
+	dl_sim_row(s->m, s->o, t, y, aux, s->row);
+	dl_writer_row(s->w, s->row, dl_sim_ncols());
+	return 0;
+}
+
+int main(int argc, char **argv)
+{
+	options o;
+	dl_params par = {0};
+	dl_model m;
+	dl_err e = {0};
+	dl_writer *w = NULL;
+	dl_integ_stats st;
+	sink_ctx sc;
+	int code;
+
+	if ((code = parse(argc, argv, &o)) != DL_OK)
+		return code;
+	if ((code = dl_setup_model(&o.setup, &par, &m, &e)) != DL_OK) {
+		dl_err_print(prog, &e);
+		return code;
+	}
+	o.sim.Tm = dl_sim_torque(&m, o.have_torque, o.torque, o.accel, o.compensate);
+	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+		code = e.code;
+		goto out;
+	}
+	dl_writer_meta(w, "tool", "%s", prog);
+	dl_writer_meta(w, "version", "%s", DL_VERSION);
+	dl_setup_write_header(w, &par, &m);
+	if (o.have_accel)
+		dl_writer_meta_double(w, "accel", o.accel);
+	else
+		dl_writer_meta_double(w, "torque", o.torque);
+	dl_writer_meta(w, "compensation", "%s", o.compensate ? "seed eq. 3.6: Tm = T0 - T_Lc" : "none");
+	dl_writer_meta_double(w, "Tm", o.sim.Tm);
+	dl_writer_meta_double(w, "t_end", o.sim.t_end);
+	dl_writer_meta_double(w, "rate", o.sim.rate);
+	dl_writer_meta_double(w, "delta_init", isnan(o.sim.delta_init) ? m.p.delta0 : o.sim.delta_init);
+	dl_writer_meta_double(w, "speed_init", o.sim.speed_init);
+	dl_writer_meta(w, "method", "%s", dl_integ_method_name(o.sim.integ.method));
+	dl_writer_meta_double(w, "rtol", o.sim.integ.rtol);
+	dl_writer_meta_double(w, "atol", o.sim.integ.atol);
+	dl_writer_columns(w, dl_sim_columns);
+	sc.w = w;
+	sc.m = &m;
+	sc.o = &o.sim;
+	code = dl_sim_run(&m, &o.sim, sink, &sc, NULL, &st, &e);
+	if (code != DL_OK)
+		/* a stream cut short says so in-band, for readers of stdout */
+		dl_writer_comment(w, "FAILED: %s", e.msg);
+	if (o.stats)
+		fprintf(stderr, "%s: %s: %ld steps, %ld rhs evaluations, %ld error-test failures, last step %.3g s\n",
+		        prog, dl_integ_method_name(o.sim.integ.method), st.steps, st.rhs_evals, st.err_fails, st.h_last);
+out:
+	if (w) {
+		dl_err ce = {0};
+		int cc = dl_writer_close(w, code == DL_OK, &ce);
+		if (code == DL_OK && cc != DL_OK) {
+			code = cc;
+			e = ce;
+		}
+	}
+	if (code != DL_OK)
+		dl_err_print(prog, &e);
+	dl_params_free(&par);
+	return code;
+}
