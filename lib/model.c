@@ -104,7 +104,7 @@ int dl_model_init(dl_model *m, const dl_model_def *def, const dl_params *pp, dl_
 	p->J[1] = p->Js;
 	p->J[2] = p->Js + p->JL;
 	p->mdelta = (p->m / 4 + p->m + p->mL) * p->L * p->L + p->Is;
-	p->TLc = -p->twist0 * p->kt;
+	p->TLc = -p->twist0 * p->kt + 0.0;  /* + 0.0: no "-0" in headers */
 	if (!(p->mdelta > 0))
 		return dl_err_set(e, DL_EDATA, "lateral inertia m_delta = %g must be positive", p->mdelta);
 	return DL_OK;

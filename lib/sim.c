@@ -12,15 +12,33 @@ typedef struct {
 	long nrhs;
 } rhs_ctx;
 
-static int rhs(double t, const double *y, double *ydot, void *user)
+/* The integrator's state is u = (q, qd) except that the 3-DOF model's
+ * misalignment is carried as delta_h = delta - delta0(t): delta_h is a
+ * micro-radian signal on a 0.2 rad offset, and the relative tolerance must
+ * act on delta_h itself, not on delta.  (With delta as state, rtol 1e-9
+ * left 6e-5 of the range of delta_h as error after 10 s; tests/unit/test_sim.) */
+static void u_to_q(const dl_model *m, double t, const double *u, double *y)
+{
+	int n = m->def->ndof;
+	memcpy(y, u, 2 * n * sizeof *u);
+	if (n == 3) {
+		y[1] = u[1] + dl_model_delta_of_t(m, t);
+		y[4] = u[4] + m->p.delta0_rate;
+	}
+}
+
+static int rhs(double t, const double *u, double *udot, void *user)
 {
 	rhs_ctx *c = user;
 	int n = c->m->def->ndof;
+	double y[6];
 	c->nrhs++;
+	u_to_q(c->m, t, u, y);
 	if (n == 3 && !(fabs(y[1]) < 0.5 * M_PI - 1e-6))
 		return 1;  /* delta left (-90, 90) degrees: ask for a smaller step */
-	memcpy(ydot, y + n, n * sizeof *y);
-	return dl_model_accel(c->m, t, y, y + n, c->Tm, ydot + n, NULL) == 0 ? 0 : 1;
+	memcpy(udot, u + n, n * sizeof *u);
+	/* d(delta_h)/dt = u[4]; d(delta_h')/dt = delta'' (linear drift of delta0) */
+	return dl_model_accel(c->m, t, y, y + n, c->Tm, udot + n, NULL) == 0 ? 0 : 1;
 }
 
 double dl_sim_torque(const dl_model *m, int have_torque, double torque, double accel, int compensate)
@@ -64,16 +82,19 @@ int dl_sim_run(const dl_model *m, const dl_sim_opts *o, dl_sim_sink sink, void *
 		 * yokes.  delta' = 0 (3-DOF), twist' = 0. */
 		y[n] = o->speed_init;
 	}
+	if (n == 3)
+		y[1] -= m->p.delta0;  /* u(0): delta_h(0) = delta(0) - delta0(0) */
 	I = dl_integ_alloc(2 * n, rhs, &c, 0.0, y, &o->integ, e);
 	if (!I)
 		return e ? e->code : DL_ENUM;
 	for (long i = 0; i <= N; i++) {
-		double t = (double)i / o->rate, yt[6];
+		double t = (double)i / o->rate, ut[6], yt[6];
 		int stop;
 		if (i == 0)
-			memcpy(yt, y, sizeof yt);
-		else if ((code = dl_integ_to(I, t, yt, e)) != DL_OK)
+			memcpy(ut, y, sizeof ut);
+		else if ((code = dl_integ_to(I, t, ut, e)) != DL_OK)
 			break;
+		u_to_q(m, t, ut, yt);
 		if (dl_model_accel(m, t, yt, yt + n, o->Tm, ydot, &aux) != 0) {
 			code = dl_err_set(e, DL_ENUM, "mass matrix not positive definite at t = %.9g s", t);
 			break;

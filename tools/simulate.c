@@ -62,7 +62,7 @@ static void usage(FILE *f)
 	        "  --speed-init W          initial input speed [rad/s] (default 0)\n"
 	        "  --t-end S               end time [s] (default 60)\n"
 	        "  --rate HZ               samples per second (default 1000)\n"
-	        "  --rtol R, --atol A      integrator tolerances (default 1e-9, 1e-9)\n"
+	        "  --rtol R, --atol A      integrator tolerances (default 1e-9, 1e-13)\n"
 	        "  --method M              cvode-adams (default), cvode-bdf, arkode-erk\n"
 	        "  --max-steps N           steps allowed between two samples (default 100000)\n"
 	        "  --digits N              significant digits of the output (default 17)\n"
@@ -111,7 +111,7 @@ static int parse(int argc, char **argv, options *o)
 	o->sim.delta_init = o->sim.twist_init = NAN;
 	o->sim.integ.method = DL_CVODE_ADAMS;
 	o->sim.integ.rtol = 1e-9;
-	o->sim.integ.atol = 1e-9;
+	o->sim.integ.atol = 1e-13;
 	o->sim.integ.erk_table = -1;
 	o->sim.progress = isatty(2);
 	o->sim.prog = prog;

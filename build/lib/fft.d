@@ -1,3 +1,0 @@
-build/lib/fft.o: lib/fft.c lib/fft.h lib/err.h
-lib/fft.h:
-lib/err.h:

@@ -1,4 +1,0 @@
-build/lib/params.o: lib/params.c lib/params.h lib/err.h lib/num.h
-lib/params.h:
-lib/err.h:
-lib/num.h:
