@@ -60,8 +60,9 @@ typedef struct dl_window {
 int dl_window_parse(const char *s, dl_window *w, dl_err *e);
 /* The spelling dl_window_parse reads back ("kaiser:8.6"); returns length. */
 int dl_window_format(const dl_window *w, char *buf, size_t size);
-/* The periodic window of length n >= 1 into out[0..n). */
-void dl_window_fill(const dl_window *w, int n, double *out);
+/* The periodic window of length n >= 1 into out[0..n).  DL_ENUM if GSL
+ * fails on I0 (it cannot for a finite beta >= 0, which parse ensures). */
+int dl_window_fill(const dl_window *w, int n, double *out, dl_err *e);
 double dl_window_cg(const double *w, int n);
 double dl_window_enbw(const double *w, int n);
 
@@ -147,9 +148,11 @@ int dl_peak_find(const double *v, int n, int k0, int k1, int logscale, int max, 
 
 /* Ridge tracker: nridge ridges followed from frame to frame.  The first
  * frame with peaks gives them in order of frequency; later frames give
- * each ridge the nearest unused peak (pairs taken in order of distance,
- * greedily), ignoring peaks farther than max_jump Hz (0: no limit).  A
- * ridge with no peak keeps its last frequency and reports found = 0. */
+ * each ridge the unused peak nearest to its prediction (straight on from
+ * its last two points, so that crossing ridges keep their identity),
+ * pairs taken greedily in order of distance, ignoring peaks farther than
+ * max_jump Hz from the prediction (0: no limit).  A ridge with no peak
+ * reports its prediction (0 before its first peak), height 0, found 0. */
 typedef struct dl_ridges dl_ridges;
 dl_ridges *dl_ridges_alloc(int nridge, int maxpeak, double max_jump, dl_err *e);
 void dl_ridges_free(dl_ridges *r);
