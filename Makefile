@@ -56,8 +56,7 @@ check: all tests
 	$(MAKE) BUILD=build/san SAN=1 all tests
 	tests/run build build/san
 
-headline: all
-	scripts/headline
+# headline: see mk/headline.mk
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
