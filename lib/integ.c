@@ -95,6 +95,9 @@ dl_integ *dl_integ_alloc(int n, dl_rhs_fn f, void *user, double t0, const double
 	if (!I->y)
 		goto nomem;
 	memcpy(N_VGetArrayPointer(I->y), y0, n * sizeof *y0);
+	/* Fused vector operations: one call for a linear combination instead of
+	 * one per term; with 6 unknowns the call overhead is the cost. */
+	N_VEnableFusedOps_Serial(I->y, SUNTRUE);
 
 	if (o->method == DL_ARKODE_ERK) {
 		I->mem = ERKStepCreate(rhs_bridge, t0, I->y, I->ctx);
