@@ -150,21 +150,35 @@ double dl_window_enbw(const double *w, int n)
 
 /* ---- detrending ---- */
 
+/* sum of x[i] * (i - c)^p, p = 0 or 1, with four partial sums: no long
+ * chain of dependent adds (a quarter of the latency, and of the rounding
+ * error growth, of one running sum). */
+static double moment(const double *x, int n, int p, double c)
+{
+	double s[4] = {0, 0, 0, 0};
+	int i = 0;
+	if (p == 0)
+		for (; i + 4 <= n; i += 4)
+			s[0] += x[i], s[1] += x[i + 1], s[2] += x[i + 2], s[3] += x[i + 3];
+	else
+		for (; i + 4 <= n; i += 4)
+			s[0] += (i - c) * x[i], s[1] += (i + 1 - c) * x[i + 1],
+			s[2] += (i + 2 - c) * x[i + 2], s[3] += (i + 3 - c) * x[i + 3];
+	for (; i < n; i++)
+		s[0] += (p ? i - c : 1) * x[i];
+	return (s[0] + s[1]) + (s[2] + s[3]);
+}
+
 /* Least-squares line x ~ a + b (i - (n-1)/2); b = 0 for constant. */
 static void trend(const double *x, int n, dl_detrend_kind kind, double *a, double *b)
 {
-	double s = 0, sx = 0, c = 0.5 * (n - 1);
+	double c = 0.5 * (n - 1);
 	*a = *b = 0;
 	if (kind == DL_DETREND_NONE)
 		return;
-	for (int i = 0; i < n; i++)
-		s += x[i];
-	*a = s / n;
-	if (kind != DL_DETREND_LINEAR || n < 2)
-		return;
-	for (int i = 0; i < n; i++)
-		sx += (i - c) * x[i];
-	*b = sx / (n * ((double)n * n - 1) / 12);  /* sum (i-c)^2 = n(n^2-1)/12 */
+	*a = moment(x, n, 0, c) / n;
+	if (kind == DL_DETREND_LINEAR && n > 1)
+		*b = moment(x, n, 1, c) / (n * ((double)n * n - 1) / 12);  /* sum (i-c)^2 = n(n^2-1)/12 */
 }
 
 void dl_detrend(double *x, int n, dl_detrend_kind kind)
@@ -298,12 +312,12 @@ void dl_stft_frame(dl_stft *s, const double *seg, double *out)
 	switch (s->o.mode) {
 	case DL_MODE_PSD: {
 		/* one-sided: double all but DC and, for even nfft, Nyquist */
-		const double S = s->scale, S2 = 2 * s->scale;
-		const int last = s->o.nfft % 2 ? nf : nf - 1;
-		for (int k = 0; k < nf; k++) {
-			double p = X[2 * k] * X[2 * k] + X[2 * k + 1] * X[2 * k + 1];
-			out[k] = (k == 0 || k >= last ? S : S2) * p;
-		}
+		const double S2 = 2 * s->scale;
+		for (int k = 0; k < nf; k++)
+			out[k] = S2 * (X[2 * k] * X[2 * k] + X[2 * k + 1] * X[2 * k + 1]);
+		out[0] *= 0.5;
+		if (s->o.nfft % 2 == 0 && nf > 1)
+			out[nf - 1] *= 0.5;
 		if (s->o.db)
 			for (int k = 0; k < nf; k++)
 				out[k] = 10 * log10(fmax(out[k], DBL_MIN));

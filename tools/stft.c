@@ -388,6 +388,27 @@ static void binary_header(hdr *h, int width, int nfreq, long nframes)
 	dl_writer_comment(h->w, "%*s", (int)(skip - h->bytes - 3), "");  /* "# " pad "\n" */
 }
 
+/* One frame as text rows "t f value..." (what dl_writer_row writes, with
+ * t and f formatted once: formatting is most of stft's time). */
+static void text_frame(FILE *f, double t, char (*fstr)[32], const double *out, int nf, int wd, int digits)
+{
+	char ts[32], line[4 * 32 + 2];
+	size_t lt = (size_t)dl_format_double(ts, t, digits);
+	for (int k = 0; k < nf; k++) {
+		size_t n = lt, lf = strlen(fstr[k]);
+		memcpy(line, ts, lt);
+		line[n++] = ' ';
+		memcpy(line + n, fstr[k], lf);
+		n += lf;
+		for (int i = 0; i < wd; i++) {
+			line[n++] = ' ';
+			n += (size_t)dl_format_double(line + n, out[(size_t)k * wd + i], digits);
+		}
+		line[n++] = '\n';
+		fwrite(line, 1, n, f);
+	}
+}
+
 int main(int argc, char **argv)
 {
 	opts o;
@@ -396,6 +417,7 @@ int main(int argc, char **argv)
 	dl_writer *w = NULL;
 	dl_stft *s = NULL;
 	signal sig = {0};
+	char (*fstr)[32] = NULL;  /* the frequencies, formatted once */
 	double *out = NULL, *rec = NULL, t_start = now(), t_read = 0, t_fft = 0, t_write = 0, t1;
 	int code, st;
 
@@ -419,34 +441,34 @@ int main(int argc, char **argv)
 
 		out = malloc((size_t)nf * wd * sizeof *out);
 		rec = malloc((size_t)nf * (2 + wd) * sizeof *rec);
-		if (!out || !rec) {
+		fstr = malloc((size_t)nf * sizeof *fstr);
+		if (!out || !rec || !fstr) {
 			code = dl_err_set(&e, DL_ENOMEM, "out of memory for %d bins", nf);
 			goto done;
 		}
 		header(&h, &o, s, r, &sig, nframes);
 		if (o.binary)
 			binary_header(&h, wd, nf, nframes);
+		for (int k = 0; k < nf; k++)
+			dl_format_double(fstr[k], dl_stft_freq(s, k), o.digits);
 		for (long j = 0; j < nframes; j++) {
 			const double t = sig.t0 + dl_stft_time(s, j);
 			t1 = o.timing ? now() : 0;
 			dl_stft_frame(s, sig.x + j * step, out);
 			if (o.timing)
 				t_fft += now() - t1, t1 = now();
-			for (int k = 0; k < nf; k++) {
-				double *p = rec + (size_t)k * (2 + wd);
-				p[0] = t;
-				p[1] = dl_stft_freq(s, k);
-				p[2] = out[k * wd];
-				if (wd == 2)
-					p[3] = out[k * wd + 1];
-			}
 			if (o.binary) {
+				for (int k = 0; k < nf; k++) {
+					double *p = rec + (size_t)k * (2 + wd);
+					p[0] = t;
+					p[1] = dl_stft_freq(s, k);
+					memcpy(p + 2, out + (size_t)k * wd, wd * sizeof *p);
+				}
 				fwrite(rec, sizeof *rec, (size_t)nf * (2 + wd), f);
 			} else {
 				if (j)
 					dl_writer_blank(w, 1);
-				for (int k = 0; k < nf; k++)
-					dl_writer_row(w, rec + (size_t)k * (2 + wd), 2 + wd);
+				text_frame(f, t, fstr, out, nf, wd, o.digits);
 			}
 			if (o.timing)
 				t_write += now() - t1;
@@ -468,6 +490,7 @@ done:
 		        t_read, t_fft, t_write, now() - t_start);
 	free(out);
 	free(rec);
+	free(fstr);
 	free(sig.x);
 	dl_stft_free(s);
 	dl_reader_free(r);
