@@ -30,7 +30,7 @@ $(RUN)/%.txt: $(BUILD)/bin/simulate scripts/run-case datasets/params/supercritic
 define ch3_fig
 $(FIG)/fig-$(call fig_num,$1).png: $(RUN)/$(call fig_run,$1).txt plots/timeresp.gp
 	@mkdir -p $(FIG)
-	$(GP) -e "in='$$<'; out='$$@'; ttl='Fig. $(call fig_num,$1): $(call fig_run,$1)'" plots/timeresp.gp
+	$(GP) -e "in='$$<'; out='$$@'; twodof=$(if $(findstring -2dof-,$(call fig_run,$1)),1,0); ttl='Fig. $(call fig_num,$1): $(call fig_run,$1)'" plots/timeresp.gp
 CH3_PNG += $(FIG)/fig-$(call fig_num,$1).png
 endef
 $(foreach f,$(CH3_FIGS),$(eval $(call ch3_fig,$f)))
