@@ -2,6 +2,9 @@
  * calls LAPACK (Fortran interface through <lapack.h>; no LAPACKE, so no
  * hidden row-major transposes or allocations around the calls we time).
  *
+ * Complex values are C99 double _Complex (no <complex.h> here: its macro I
+ * would clash with parameter names in other headers).
+ *
  * Layout: every matrix here is COLUMN-MAJOR, as LAPACK: a(i, j) =
  * a[i + j*n].  (The streams of lib/ltv.h are row-major per record; the
  * callers convert.)  Eigenvectors come back the same way, one per column.
@@ -22,7 +25,6 @@
 #ifndef DL_EIG_H
 #define DL_EIG_H
 
-#include <complex.h>
 
 #include "err.h"
 
@@ -31,15 +33,15 @@
 /* Eigenvalues w[0..n) of the n x n matrix A (not modified) and, when V is
  * not NULL, right eigenvectors V (n x n complex, column j for w[j], unit
  * 2-norm).  DL_ENUM when dgeev fails to converge (INFO > 0), DL_ENOMEM. */
-int dl_eig_general(int n, const double *A, double complex *w, double complex *V, dl_err *e);
+int dl_eig_general(int n, const double *A, double _Complex *w, double _Complex *V, dl_err *e);
 
 /* Generalised eigenvalues of the pencil (A, B), both n x n, not modified.
  * lambda[j] finite when finite[j] = 1 (see the rule above), V as for
  * dl_eig_general (may be NULL).  *ninf (may be NULL) receives the count of
  * infinite ones.  DL_ENUM when dggev fails (INFO > 0: QZ iteration failed,
  * or INFO = n+1, n+2: dhgeqz or dtgevc failed). */
-int dl_eig_pencil(int n, const double *A, const double *B, double complex *lambda, int *finite,
-                  double complex *V, int *ninf, dl_err *e);
+int dl_eig_pencil(int n, const double *A, const double *B, double _Complex *lambda, int *finite,
+                  double _Complex *V, int *ninf, dl_err *e);
 
 /* Determinant of A (n x n, not modified) by LU with partial pivoting.
  * Returns DL_OK (det 0 for an exactly singular A) or DL_ENOMEM. */

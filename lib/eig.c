@@ -1,0 +1,208 @@
+/* eig.c: see eig.h.  All LAPACK calls of the project are in this file. */
+#include "eig.h"
+
+#include <complex.h>
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lapack.h>
+
+static double fro(int n, const double *A)
+{
+	double s = 0;
+	for (long i = 0; i < (long)n * n; i++)
+		s += A[i] * A[i];
+	return sqrt(s);
+}
+
+/* LAPACK's real eigenvector storage to complex columns: a complex pair
+ * (wi[j] > 0, wi[j+1] < 0) is v_j = VR(:,j) + i VR(:,j+1), v_{j+1} its
+ * conjugate.  Each column scaled to unit 2-norm. */
+static void unpack_vectors(int n, const double *wi, const double *VR, double complex *V)
+{
+	for (int j = 0; j < n; j++) {
+		double s = 0;
+		if (wi[j] != 0 && j + 1 < n) {
+			for (int i = 0; i < n; i++) {
+				V[i + (long)j * n] = VR[i + (long)j * n] + I * VR[i + (long)(j + 1) * n];
+				V[i + (long)(j + 1) * n] = VR[i + (long)j * n] - I * VR[i + (long)(j + 1) * n];
+			}
+			for (int i = 0; i < n; i++)
+				s += creal(V[i + (long)j * n] * conj(V[i + (long)j * n]));
+			s = s > 0 ? 1 / sqrt(s) : 1;
+			for (int i = 0; i < n; i++) {
+				V[i + (long)j * n] *= s;
+				V[i + (long)(j + 1) * n] *= s;
+			}
+			j++;
+			continue;
+		}
+		for (int i = 0; i < n; i++) {
+			V[i + (long)j * n] = VR[i + (long)j * n];
+			s += VR[i + (long)j * n] * VR[i + (long)j * n];
+		}
+		s = s > 0 ? 1 / sqrt(s) : 1;
+		for (int i = 0; i < n; i++)
+			V[i + (long)j * n] *= s;
+	}
+}
+
+int dl_eig_general(int n, const double *A, double complex *w, double complex *V, dl_err *e)
+{
+	lapack_int N = n, lda = n, ldvl = 1, ldvr = n, lwork = -1, info = 0;
+	double q, *a = NULL, *wr = NULL, *wi = NULL, *vr = NULL, *work = NULL;
+	char jl = 'N', jr = V ? 'V' : 'N';
+	int code = DL_OK;
+
+	if (n <= 0)
+		return dl_err_set(e, DL_EUSAGE, "eigenproblem of size %d", n);
+	a = malloc((size_t)n * n * sizeof *a);
+	wr = malloc(2 * (size_t)n * sizeof *wr);
+	vr = V ? malloc((size_t)n * n * sizeof *vr) : NULL;
+	if (!a || !wr || (V && !vr)) {
+		code = dl_err_set(e, DL_ENOMEM, "out of memory for a %d x %d eigenproblem", n, n);
+		goto out;
+	}
+	wi = wr + n;
+	memcpy(a, A, (size_t)n * n * sizeof *a);
+	LAPACK_dgeev(&jl, &jr, &N, a, &lda, wr, wi, NULL, &ldvl, vr, &ldvr, &q, &lwork, &info);
+	lwork = info == 0 ? (lapack_int)q : 4 * n;
+	work = malloc((size_t)lwork * sizeof *work);
+	if (!work) {
+		code = dl_err_set(e, DL_ENOMEM, "out of memory for dgeev's workspace");
+		goto out;
+	}
+	LAPACK_dgeev(&jl, &jr, &N, a, &lda, wr, wi, NULL, &ldvl, vr, &ldvr, work, &lwork, &info);
+	if (info < 0) {
+		code = dl_err_set(e, DL_ENUM, "dgeev: argument %d is invalid (a bug in eig.c)", (int)-info);
+		goto out;
+	}
+	if (info > 0) {
+		code = dl_err_set(e, DL_ENUM, "dgeev: the QR algorithm failed to converge (%d eigenvalues not computed)",
+		                  (int)info);
+		goto out;
+	}
+	for (int j = 0; j < n; j++)
+		w[j] = wr[j] + I * wi[j];
+	if (V)
+		unpack_vectors(n, wi, vr, V);
+out:
+	free(a);
+	free(wr);
+	free(vr);
+	free(work);
+	return code;
+}
+
+int dl_eig_pencil(int n, const double *A, const double *B, double complex *lambda, int *finite,
+                  double complex *V, int *ninf, dl_err *e)
+{
+	lapack_int N = n, ld = n, ldvl = 1, lwork = -1, info = 0;
+	double q, *a = NULL, *b = NULL, *ar = NULL, *ai, *be, *vr = NULL, *work = NULL;
+	char jl = 'N', jr = V ? 'V' : 'N';
+	int code = DL_OK, count = 0;
+	double na, nb;
+
+	if (n <= 0)
+		return dl_err_set(e, DL_EUSAGE, "pencil of size %d", n);
+	a = malloc(2 * (size_t)n * n * sizeof *a);
+	ar = malloc(3 * (size_t)n * sizeof *ar);
+	vr = V ? malloc((size_t)n * n * sizeof *vr) : NULL;
+	if (!a || !ar || (V && !vr)) {
+		code = dl_err_set(e, DL_ENOMEM, "out of memory for a pencil of size %d", n);
+		goto out;
+	}
+	b = a + (size_t)n * n;
+	ai = ar + n;
+	be = ai + n;
+	memcpy(a, A, (size_t)n * n * sizeof *a);
+	memcpy(b, B, (size_t)n * n * sizeof *b);
+	na = fro(n, A);
+	nb = fro(n, B);
+	LAPACK_dggev(&jl, &jr, &N, a, &ld, b, &ld, ar, ai, be, NULL, &ldvl, vr, &ld, &q, &lwork, &info);
+	lwork = info == 0 ? (lapack_int)q : 8 * n;
+	if (lwork < 8 * n)
+		lwork = 8 * n;
+	work = malloc((size_t)lwork * sizeof *work);
+	if (!work) {
+		code = dl_err_set(e, DL_ENOMEM, "out of memory for dggev's workspace");
+		goto out;
+	}
+	LAPACK_dggev(&jl, &jr, &N, a, &ld, b, &ld, ar, ai, be, NULL, &ldvl, vr, &ld, work, &lwork, &info);
+	if (info < 0) {
+		code = dl_err_set(e, DL_ENUM, "dggev: argument %d is invalid (a bug in eig.c)", (int)-info);
+		goto out;
+	}
+	if (info > 0) {
+		if (info <= n)
+			code = dl_err_set(e, DL_ENUM, "dggev: the QZ iteration failed (eigenvalues %d..%d not computed); "
+			                  "the pencil may be singular (det(A - lambda B) = 0 for all lambda)", 1, (int)info);
+		else
+			code = dl_err_set(e, DL_ENUM, "dggev: %s failed (INFO = %d)", info == n + 1 ? "dhgeqz" : "dtgevc",
+			                  (int)info);
+		goto out;
+	}
+	for (int j = 0; j < n; j++) {
+		double complex al = ar[j] + I * ai[j];
+		/* beta ~ 0 relative to alpha and the scales of A and B: infinite */
+		if (fabs(be[j]) * na <= DL_EIG_INF_TOL * DBL_EPSILON * cabs(al) * nb || be[j] == 0) {
+			finite[j] = 0;
+			lambda[j] = INFINITY;
+			count++;
+		} else {
+			finite[j] = 1;
+			lambda[j] = al / be[j];
+		}
+	}
+	if (ninf)
+		*ninf = count;
+	if (V)
+		unpack_vectors(n, ai, vr, V);
+out:
+	free(a);
+	free(ar);
+	free(vr);
+	free(work);
+	return code;
+}
+
+int dl_eig_det(int n, const double *A, double *det, dl_err *e)
+{
+	lapack_int N = n, info = 0, *ipiv;
+	double *a, d = 1;
+
+	a = malloc((size_t)n * n * sizeof *a);
+	ipiv = malloc((size_t)n * sizeof *ipiv);
+	if (!a || !ipiv) {
+		free(a);
+		free(ipiv);
+		return dl_err_set(e, DL_ENOMEM, "out of memory for a determinant");
+	}
+	memcpy(a, A, (size_t)n * n * sizeof *a);
+	LAPACK_dgetrf(&N, &N, a, &N, ipiv, &info);
+	if (info < 0) {
+		free(a);
+		free(ipiv);
+		return dl_err_set(e, DL_ENUM, "dgetrf: argument %d is invalid (a bug in eig.c)", (int)-info);
+	}
+	for (int i = 0; i < n; i++)
+		d *= (ipiv[i] != i + 1 ? -1 : 1) * a[i + (long)i * n];
+	*det = d;
+	free(a);
+	free(ipiv);
+	return DL_OK;
+}
+
+int dl_eig_solve(int n, int nrhs, double *A, double *B, int *ipiv)
+{
+	lapack_int N = n, R = nrhs, info = 0;
+	char tr = 'N';
+	LAPACK_dgetrf(&N, &N, A, &N, (lapack_int *)ipiv, &info);
+	if (info != 0)
+		return info > 0 ? (int)info : -1;
+	LAPACK_dgetrs(&tr, &N, &R, A, &N, (lapack_int *)ipiv, B, &N, &info);
+	return info == 0 ? 0 : -1;
+}

@@ -1,0 +1,446 @@
+/* ltv.c: see ltv.h. */
+#include "ltv.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fft.h"
+#include "num.h"
+
+static const char *const blk_name[4] = { "M", "C", "K", "f" };
+
+int dl_ltv_init(dl_ltv *L, int n, double omega, dl_err *e)
+{
+	memset(L, 0, sizeof *L);
+	L->order = -1;
+	if (n < 1 || n > DL_LTV_MAXDOF)
+		return dl_err_set(e, DL_EDATA, "ndof = %d: want 1..%d", n, DL_LTV_MAXDOF);
+	if (!(omega > 0) || !isfinite(omega))
+		return dl_err_set(e, DL_EDATA, "omega = %g: the base frequency must be positive", omega);
+	L->n = n;
+	L->omega = omega;
+	return DL_OK;
+}
+
+int dl_ltv_alloc_samples(dl_ltv *L, int ns, dl_err *e)
+{
+	if (ns < 2)
+		return dl_err_set(e, DL_EDATA, "%d samples: want at least 2 per period", ns);
+	free(L->s);
+	L->s = calloc((size_t)ns * DL_LTV_NENT(L->n), sizeof *L->s);
+	if (!L->s)
+		return dl_err_set(e, DL_ENOMEM, "out of memory for %d samples", ns);
+	L->ns = ns;
+	return DL_OK;
+}
+
+int dl_ltv_alloc_fourier(dl_ltv *L, int order, dl_err *e)
+{
+	size_t sz = (size_t)(order + 1) * DL_LTV_NENT(L->n);
+	if (order < 0)
+		return dl_err_set(e, DL_EDATA, "Fourier order %d is negative", order);
+	free(L->cc);
+	free(L->cs);
+	L->cc = calloc(sz, sizeof *L->cc);
+	L->cs = calloc(sz, sizeof *L->cs);
+	if (!L->cc || !L->cs) {
+		free(L->cc);
+		free(L->cs);
+		L->cc = L->cs = NULL;
+		return dl_err_set(e, DL_ENOMEM, "out of memory for Fourier order %d", order);
+	}
+	L->order = order;
+	return DL_OK;
+}
+
+void dl_ltv_free(dl_ltv *L)
+{
+	free(L->s);
+	free(L->cc);
+	free(L->cs);
+	dl_reader_free(L->hdr);
+	memset(L, 0, sizeof *L);
+	L->order = -1;
+}
+
+void dl_ltv_set_units(dl_ltv *L, const char *uM, const char *uC, const char *uK, const char *uf)
+{
+	const char *u[4] = { uM, uC, uK, uf };
+	for (int b = 0; b < 4; b++)
+		snprintf(L->unit[b], sizeof L->unit[b], "%s", u[b] ? u[b] : "");
+}
+
+void dl_ltv_sample_fn(dl_ltv *L, dl_ltv_fn fn, void *user)
+{
+	int n = L->n, ne = DL_LTV_NENT(n);
+	double T = dl_ltv_period(L);
+	for (int j = 0; j < L->ns; j++) {
+		double *v = L->s + (size_t)j * ne;
+		fn(T * j / L->ns, v, v + DL_LTV_OFF(1, n), v + DL_LTV_OFF(2, n), v + DL_LTV_OFF(3, n), user);
+	}
+}
+
+void dl_ltv_sample_fourier(dl_ltv *L)
+{
+	int ne = DL_LTV_NENT(L->n);
+	double T = dl_ltv_period(L);
+	for (int j = 0; j < L->ns; j++)
+		dl_ltv_eval(L, T * j / L->ns, L->s + (size_t)j * ne);
+}
+
+int dl_ltv_fourier(dl_ltv *L, int order, dl_err *e)
+{
+	int ns = L->ns, ne = DL_LTV_NENT(L->n);
+	dl_fft *f;
+	double *x, *X;
+
+	if (!L->s)
+		return dl_err_set(e, DL_EDATA, "no samples to transform");
+	if (order < 0)
+		order = ns / 2;
+	if (order > ns / 2)
+		return dl_err_set(e, DL_EUSAGE, "order %d needs at least %d samples per period, the stream has %d",
+		                  order, 2 * order, ns);
+	if (dl_ltv_alloc_fourier(L, order, e) != DL_OK)
+		return e ? e->code : DL_ENOMEM;
+	f = dl_fft_alloc(ns, DL_FFT_FORWARD, 0, e);
+	if (!f)
+		return e ? e->code : DL_ENOMEM;
+	x = dl_fft_real(f);
+	X = dl_fft_cplx(f);
+	for (int q = 0; q < ne; q++) {
+		for (int j = 0; j < ns; j++)
+			x[j] = L->s[(size_t)j * ne + q];
+		dl_fft_exec(f);
+		/* x_j = X_0/ns + sum_{0<k<ns/2} (2/ns) Re(X_k e^{i k w t_j}) [+ X_{ns/2}/ns (-1)^j] */
+		L->cc[q] = X[0] / ns;
+		L->cs[q] = 0;
+		for (int k = 1; k <= order; k++) {
+			double w = (2 * k == ns) ? 1.0 / ns : 2.0 / ns;
+			L->cc[(size_t)k * ne + q] = w * X[2 * k];
+			L->cs[(size_t)k * ne + q] = (2 * k == ns) ? 0 : -w * X[2 * k + 1];
+		}
+	}
+	dl_fft_free(f);
+	return DL_OK;
+}
+
+void dl_ltv_eval(const dl_ltv *L, double t, double *out)
+{
+	int ne = DL_LTV_NENT(L->n);
+	double c1 = cos(L->omega * t), s1 = sin(L->omega * t), ck = 1, sk = 0;
+
+	memcpy(out, L->cc, ne * sizeof *out);
+	for (int k = 1; k <= L->order; k++) {
+		double cn = ck * c1 - sk * s1;  /* cos((k-1+1) w t) by angle addition */
+		sk = sk * c1 + ck * s1;
+		ck = cn;
+		const double *a = L->cc + (size_t)k * ne, *b = L->cs + (size_t)k * ne;
+		for (int q = 0; q < ne; q++)
+			out[q] += a[q] * ck + b[q] * sk;
+	}
+}
+
+void dl_ltv_recon_error(const dl_ltv *L, double err[4], double scale[4])
+{
+	int n = L->n, ne = DL_LTV_NENT(n);
+	double T = dl_ltv_period(L), *v = malloc(ne * sizeof *v);
+
+	for (int b = 0; b < 4; b++)
+		err[b] = scale[b] = 0;
+	if (!v || !L->s || L->order < 0) {
+		free(v);
+		return;
+	}
+	for (int j = 0; j < L->ns; j++) {
+		const double *sj = L->s + (size_t)j * ne;
+		dl_ltv_eval(L, T * j / L->ns, v);
+		for (int q = 0; q < ne; q++) {
+			int b = q < 3 * n * n ? q / (n * n) : 3;
+			double d = fabs(v[q] - sj[q]);
+			if (d > err[b])
+				err[b] = d;
+			if (fabs(sj[q]) > scale[b])
+				scale[b] = fabs(sj[q]);
+		}
+	}
+	free(v);
+}
+
+const dl_param_spec dl_ltv_mathieu_spec[] = {
+	{"a", 1, -INFINITY, INFINITY, 0, "1", "Mathieu a: y'' + c y' + (a - 2 q cos 2t) y = 0"},
+	{"q", 0, -INFINITY, INFINITY, 0, "1", "Mathieu q (modulation depth)"},
+	{"c", 0, -INFINITY, INFINITY, 0, "1", "damping c (negative: negative damping)"},
+};
+const int dl_ltv_mathieu_nparams = sizeof dl_ltv_mathieu_spec / sizeof dl_ltv_mathieu_spec[0];
+
+int dl_ltv_mathieu(dl_ltv *L, double a, double q, double c, dl_err *e)
+{
+	int st = dl_ltv_init(L, 1, 2.0, e);
+	if (st != DL_OK || (st = dl_ltv_alloc_fourier(L, 1, e)) != DL_OK)
+		return st;
+	/* entries [M C K f] */
+	L->cc[0] = 1;
+	L->cc[1] = c;
+	L->cc[2] = a;
+	L->cc[4 + 2] = -2 * q;
+	dl_ltv_set_units(L, "1", "1", "1", "1");
+	return DL_OK;
+}
+
+/* ---- streams ---- */
+
+/* Column name of entry q: "M_1_2" (1-based), or with a prefix "Mc_1_2". */
+static void entry_name(char *buf, size_t len, int n, int q, const char *suffix)
+{
+	if (q < 3 * n * n) {
+		int b = q / (n * n), r = q % (n * n);
+		snprintf(buf, len, "%s%s_%d_%d", blk_name[b], suffix, r / n + 1, r % n + 1);
+	} else {
+		snprintf(buf, len, "%s%s_%d", blk_name[3], suffix, q - 3 * n * n + 1);
+	}
+}
+
+static int entry_block(int n, int q) { return q < 3 * n * n ? q / (n * n) : 3; }
+
+static int write_columns(dl_writer *w, const dl_ltv *L, int fourier, dl_err *e)
+{
+	int n = L->n, ne = DL_LTV_NENT(n);
+	size_t cap = 64 + (size_t)ne * 2 * 48, len = 0;
+	char *spec = malloc(cap), nm[32];
+
+	if (!spec)
+		return dl_err_set(e, DL_ENOMEM, "out of memory");
+	len += snprintf(spec + len, cap - len, "%s", fourier ? "k" : "t[s]");
+	for (int part = 0; part < (fourier ? 2 : 1); part++)
+		for (int q = 0; q < ne; q++) {
+			const char *u = L->unit[entry_block(n, q)];
+			entry_name(nm, sizeof nm, n, q, fourier ? (part ? "s" : "c") : "");
+			len += snprintf(spec + len, cap - len, " %s%s%s%s", nm, u[0] ? "[" : "", u, u[0] ? "]" : "");
+		}
+	dl_writer_columns(w, spec);
+	free(spec);
+	return DL_OK;
+}
+
+int dl_ltv_write(dl_writer *w, const dl_ltv *L, const char *form, dl_err *e)
+{
+	int n = L->n, ne = DL_LTV_NENT(n), fourier = strcmp(form, "fourier") == 0;
+	double *row, T = dl_ltv_period(L);
+
+	if (fourier ? L->order < 0 : !L->s)
+		return dl_err_set(e, DL_EDATA, "no %s form to write", form);
+	row = malloc((1 + 2 * (size_t)ne) * sizeof *row);
+	if (!row)
+		return dl_err_set(e, DL_ENOMEM, "out of memory");
+	dl_writer_meta(w, "ltv", "%s", fourier ? "fourier" : "samples");
+	dl_writer_meta(w, "ndof", "%d", n);
+	dl_writer_meta_double(w, "omega", L->omega);
+	dl_writer_meta_double(w, "period", T);
+	if (fourier)
+		dl_writer_meta(w, "order", "%d", L->order);
+	else
+		dl_writer_meta(w, "nsamples", "%d", L->ns);
+	dl_writer_meta(w, "layout", "%s", fourier
+	               ? "k, then cosine then sine coefficients of M, C, K (row-major) and f"
+	               : "t, then M, C, K (row-major) and f");
+	write_columns(w, L, fourier, e);
+	if (fourier) {
+		for (int k = 0; k <= L->order; k++) {
+			row[0] = k;
+			memcpy(row + 1, L->cc + (size_t)k * ne, ne * sizeof *row);
+			memcpy(row + 1 + ne, L->cs + (size_t)k * ne, ne * sizeof *row);
+			dl_writer_row(w, row, 1 + 2 * ne);
+		}
+	} else {
+		for (int j = 0; j < L->ns; j++) {
+			row[0] = T * j / L->ns;
+			memcpy(row + 1, L->s + (size_t)j * ne, ne * sizeof *row);
+			dl_writer_row(w, row, 1 + ne);
+		}
+	}
+	free(row);
+	return DL_OK;
+}
+
+/* Map each entry of the form to a column index (-1: absent, taken as 0).
+ * M, C, K entries (the cosine ones for the Fourier form) are required. */
+static int map_columns(dl_reader *r, int n, int fourier, int *col, dl_err *e)
+{
+	int ne = DL_LTV_NENT(n);
+	char nm[32];
+	for (int part = 0; part < (fourier ? 2 : 1); part++)
+		for (int q = 0; q < ne; q++) {
+			int c;
+			entry_name(nm, sizeof nm, n, q, fourier ? (part ? "s" : "c") : "");
+			c = dl_reader_find_col(r, nm, NULL);
+			if (c < 0 && part == 0 && q < 3 * n * n)
+				return dl_err_set(e, DL_EDATA, "%s: no column '%s' (a %d-dof %s stream needs every %s entry)",
+				                  dl_reader_name(r), nm, n, fourier ? "fourier" : "samples",
+				                  fourier ? "cosine M, C, K" : "M, C, K");
+			col[part * ne + q] = c;
+		}
+	return DL_OK;
+}
+
+/* Every record of r: rows (nrows x ncols) and the line of each. */
+static int read_all(dl_reader *r, double **v, long **line, long *nrows, dl_err *e)
+{
+	int nc = dl_reader_ncols(r), st;
+	long cap = 0, k = 0;
+	double row[DL_MAX_COLS];
+
+	*v = NULL;
+	*line = NULL;
+	while ((st = dl_reader_next(r, row, NULL, e)) == 1) {
+		if (k == cap) {
+			long c2 = cap ? 2 * cap : 128;
+			double *a = realloc(*v, (size_t)c2 * nc * sizeof *a);
+			long *b;
+			if (!a)
+				return dl_err_set(e, DL_ENOMEM, "out of memory");
+			*v = a;
+			b = realloc(*line, (size_t)c2 * sizeof *b);
+			if (!b)
+				return dl_err_set(e, DL_ENOMEM, "out of memory");
+			*line = b;
+			cap = c2;
+		}
+		memcpy(*v + (size_t)k * nc, row, nc * sizeof *row);
+		(*line)[k++] = dl_reader_line(r);
+	}
+	*nrows = k;
+	return st < 0 ? (e ? e->code : DL_EDATA) : DL_OK;
+}
+
+static void units_from(dl_ltv *L, dl_reader *r, const int *col)
+{
+	int n = L->n;
+	for (int b = 0; b < 4; b++) {
+		int c = col[DL_LTV_OFF(b, n)];
+		snprintf(L->unit[b], sizeof L->unit[b], "%s", c >= 0 ? dl_reader_unit(r, c) : "");
+	}
+}
+
+int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e)
+{
+	dl_reader *r;
+	const char *form, *name;
+	double nd, omega, *v = NULL;
+	long nd_l, nrows = 0, *line = NULL;
+	int st, n, ne, nc, fourier, *col = NULL;
+
+	memset(L, 0, sizeof *L);
+	L->order = -1;
+	if (!(r = dl_reader_open(path, e)))
+		return e ? e->code : DL_EDATA;
+	name = dl_reader_name(r);
+	nc = dl_reader_ncols(r);
+	form = dl_reader_meta(r, "ltv");
+	if (!form) {
+		st = dl_err_set(e, DL_EDATA, "%s: not a periodic-system stream: header has no '# ltv = samples|fourier' line "
+		                "(make one with linearize or fourier-approx; docs/ltv-format.md)", name);
+		goto fail;
+	}
+	if (strcmp(form, "samples") != 0 && strcmp(form, "fourier") != 0) {
+		st = dl_err_set(e, DL_EDATA, "%s: '# ltv = %s': want samples or fourier", name, form);
+		goto fail;
+	}
+	fourier = form[0] == 'f';
+	if ((st = dl_reader_meta_double(r, "ndof", &nd, e)) != DL_OK ||
+	    (st = dl_reader_meta_double(r, "omega", &omega, e)) != DL_OK)
+		goto fail;
+	nd_l = (long)nd;
+	if (nd != (double)nd_l || nd_l < 1 || nd_l > DL_LTV_MAXDOF) {
+		st = dl_err_set(e, DL_EDATA, "%s: ndof = %g: want an integer 1..%d", name, nd, DL_LTV_MAXDOF);
+		goto fail;
+	}
+	n = (int)nd_l;
+	ne = DL_LTV_NENT(n);
+	if ((st = dl_ltv_init(L, n, omega, e)) != DL_OK) {
+		dl_err_prefix(e, "%s", name);
+		goto fail;
+	}
+	col = malloc(2 * (size_t)ne * sizeof *col);
+	if (!col) {
+		st = dl_err_set(e, DL_ENOMEM, "out of memory");
+		goto fail;
+	}
+	if ((st = map_columns(r, n, fourier, col, e)) != DL_OK)
+		goto fail;
+	units_from(L, r, col);
+	if ((st = read_all(r, &v, &line, &nrows, e)) != DL_OK)
+		goto fail;
+	if (nrows < (fourier ? 1 : 2)) {
+		st = dl_err_set(e, DL_EDATA, "%s: %ld records: a %s stream needs at least %d", name, nrows, form,
+		                fourier ? 1 : 2);
+		goto fail;
+	}
+	if (fourier) {
+		int kc = dl_reader_find_col(r, "k", e);
+		if (kc < 0) {
+			st = DL_EDATA;
+			goto fail;
+		}
+		if ((st = dl_ltv_alloc_fourier(L, (int)nrows - 1, e)) != DL_OK)
+			goto fail;
+		for (long k = 0; k < nrows; k++) {
+			const double *row = v + (size_t)k * nc;
+			if (row[kc] != (double)k) {
+				st = dl_err_set(e, DL_EDATA, "%s:%ld: k = %.17g, want %ld (harmonics 0, 1, 2, ... in order)",
+				                name, line[k], row[kc], k);
+				goto fail;
+			}
+			for (int q = 0; q < ne; q++) {
+				L->cc[k * ne + q] = col[q] >= 0 ? row[col[q]] : 0;
+				L->cs[k * ne + q] = col[ne + q] >= 0 ? row[col[ne + q]] : 0;
+				if (k == 0 && L->cs[q] != 0) {
+					st = dl_err_set(e, DL_EDATA, "%s:%ld: sine coefficient %s of harmonic 0 is %.17g, must be 0",
+					                name, line[k], dl_reader_col(r, col[ne + q]), L->cs[q]);
+					goto fail;
+				}
+			}
+		}
+	} else {
+		int tc = dl_reader_find_col(r, "t", e);
+		double T = dl_ltv_period(L);
+		if (tc < 0) {
+			st = DL_EDATA;
+			goto fail;
+		}
+		if ((st = dl_ltv_alloc_samples(L, (int)nrows, e)) != DL_OK)
+			goto fail;
+		for (long j = 0; j < nrows; j++) {
+			const double *row = v + (size_t)j * nc;
+			double tj = T * j / nrows;
+			if (fabs(row[tc] - tj) > 1e-9 * T) {
+				st = dl_err_set(e, DL_EDATA, "%s:%ld: t = %.17g, want %.17g (%ld equispaced samples "
+				                "t_j = j T / ns over one period T = %.17g, endpoint excluded)",
+				                name, line[j], row[tc], tj, nrows, T);
+				goto fail;
+			}
+			for (int q = 0; q < ne; q++)
+				L->s[j * ne + q] = col[q] >= 0 ? row[col[q]] : 0;
+		}
+		if ((st = dl_ltv_fourier(L, -1, e)) != DL_OK)
+			goto fail;
+	}
+	free(col);
+	free(v);
+	free(line);
+	L->hdr = r;   /* keep the header and column names */
+	return DL_OK;
+fail:
+	free(col);
+	free(v);
+	free(line);
+	dl_reader_free(r);
+	free(L->s);
+	free(L->cc);
+	free(L->cs);
+	memset(L, 0, sizeof *L);
+	L->order = -1;
+	return st;
+}
