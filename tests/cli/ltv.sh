@@ -1,0 +1,77 @@
+#!/bin/sh
+# linearize, fourier-approx, floquet, harmonic-balance end to end: the
+# pipeline, both input forms, the hand-written dataset, exact Fourier
+# coefficients of a trigonometric polynomial, exit codes and messages.
+. "$(dirname "$0")/lib.sh"
+B="$DL_BIN"
+D="$DL_TOP/datasets"
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d <= t) }'; }
+meta() { sed -n "s/^# $2 = //p" "$1" | head -1; }
+
+# pipeline: linearize | fourier-approx | floquet, and floquet on samples directly
+"$B/linearize" --model mathieu --set a=1 --set q=0.5 --set c=0.1 >"$T_TMP/s.ltv"
+t_ok $? "linearize --model mathieu"
+t_ok "$(grep -c '^[0-9-]' "$T_TMP/s.ltv" | awk '{ print ($1 == 64) ? 0 : 1 }')" "64 samples by default"
+"$B/fourier-approx" --order 4 "$T_TMP/s.ltv" >"$T_TMP/f.ltv"
+t_ok $? "fourier-approx --order 4"
+near "$(meta "$T_TMP/f.ltv" recon_rel_max)" 0 1e-14; t_ok $? "reconstruction error of an order-1 system ~ 0"
+"$B/floquet" <"$T_TMP/f.ltv" >"$T_TMP/fl1"; t_ok $? "floquet reads the Fourier stream"
+"$B/floquet" "$T_TMP/s.ltv" >"$T_TMP/fl2"; t_ok $? "floquet reads the sampled stream"
+"$B/floquet" "$D/mathieu/damped-tongue.ltv" >"$T_TMP/fl3"; t_ok $? "floquet reads the hand-written dataset"
+grep -q '^# columns: re_mu im_mu abs_mu re_lambda\[1/s\] im_lambda\[rad/s\] f_hz\[Hz\]' "$T_TMP/fl1"
+t_ok $? "floquet columns named as documented"
+m1=$(t_col "$T_TMP/fl1" abs_mu | sort -g | tail -1)
+m2=$(t_col "$T_TMP/fl2" abs_mu | sort -g | tail -1)
+m3=$(t_col "$T_TMP/fl3" abs_mu | sort -g | tail -1)
+near "$m1" 1.8357662617 1e-8 && near "$m2" "$m1" 1e-11 && near "$m3" "$m1" 1e-11
+t_ok $? "inside the tongue: max |mu| = $m1, same from all three inputs"
+near "$(meta "$T_TMP/fl1" liouville_rel_residual)" 0 1e-10; t_ok $? "Liouville residual in the header"
+[ "$(meta "$T_TMP/fl1" stable)" = no ]; t_ok $? "stable = no"
+
+# harmonic-balance: same columns, agreement with floquet
+"$B/harmonic-balance" -H 8 "$T_TMP/f.ltv" >"$T_TMP/hb"; t_ok $? "harmonic-balance -H 8"
+h=$(t_col "$T_TMP/hb" abs_mu | sort -g | tail -1)
+near "$h" "$m1" 1e-9; t_ok $? "Hill's max |exp(lambda T)| = $h matches floquet"
+"$B/harmonic-balance" --compare 6 "$T_TMP/f.ltv" >"$T_TMP/cmp"; t_ok $? "harmonic-balance --compare"
+near "$(t_col "$T_TMP/cmp" max_abs_err | tail -1)" 0 1e-9; t_ok $? "comparison table converges"
+"$B/harmonic-balance" -H 1 "$T_TMP/f.ltv" >/dev/null 2>"$T_TMP/warn"
+grep -q "too small" "$T_TMP/warn"; t_ok $? "H = 1 warns: too small"
+"$B/harmonic-balance" --seed-form "$T_TMP/f.ltv" >"$T_TMP/seed"
+t_ok "$(t_col "$T_TMP/seed" re_lambda | wc -l | awk '{ print ($1 == 4) ? 0 : 1 }')" "seed form: 4n = 4 eigenvalues"
+
+# fourier-approx on a trigonometric polynomial: K = 3 + 0.5 cos wt - 0.25 sin 2wt, w = 1, 8 samples
+awk 'BEGIN { pi = atan2(0, -1); print "# ltv = samples"; print "# ndof = 1"; print "# omega = 1";
+	print "# columns: t M_1_1 C_1_1 K_1_1";
+	for (j = 0; j < 8; j++) { t = 2 * pi * j / 8; printf "%.17g 1 0 %.17g\n", t, 3 + 0.5 * cos(t) - 0.25 * sin(2 * t) } }' >"$T_TMP/poly.ltv"
+"$B/fourier-approx" -n 3 "$T_TMP/poly.ltv" >"$T_TMP/poly.f"; t_ok $? "fourier-approx on a hand-made polynomial"
+k0=$(t_col "$T_TMP/poly.f" Kc_1_1 | sed -n 1p); k1=$(t_col "$T_TMP/poly.f" Kc_1_1 | sed -n 2p)
+s2=$(t_col "$T_TMP/poly.f" Ks_1_1 | sed -n 3p); k3=$(t_col "$T_TMP/poly.f" Kc_1_1 | sed -n 4p)
+near "$k0" 3 1e-15 && near "$k1" 0.5 1e-15 && near "$s2" -0.25 1e-15 && near "$k3" 0 1e-15
+t_ok $? "coefficients exact: $k0 $k1 $s2 $k3"
+
+# driveline: the same pipeline, rigid-body drift reported
+"$B/linearize" --model 2dof -p "$D/params/supercritical.par" --omega 150 --samples 32 >"$T_TMP/d.ltv"
+t_ok $? "linearize --model 2dof"
+"$B/floquet" "$T_TMP/d.ltv" >"$T_TMP/d.fl"; t_ok $? "floquet on the 2-dof driveline"
+[ -n "$(meta "$T_TMP/d.fl" fixed_mu_1_drift)" ]; t_ok $? "drift of the rigid-body multiplier in the header"
+
+# errors
+t_run "unknown option: exit 2" 2 "floquet: unknown option --bogus" "$B/floquet" --bogus
+t_run "bad --order: exit 2" 2 "fourier-approx: --order x" "$B/fourier-approx" --order x
+t_run "driveline without --omega: exit 2" 2 "needs --omega" "$B/linearize" --model 3dof
+t_run "unknown model: exit 2" 2 "unknown model" "$B/linearize" --model 4dof --omega 1
+t_run "unknown --set key: exit 2" 2 "unknown parameter" "$B/linearize" --model mathieu --set z=1
+printf '# ltv = fourier\n# ndof = 1\n# omega = 2\n# columns: k Mc_1_1 Cc_1_1 Kc_1_1\n0 1 0 1\n2 0 0 1\n' >"$T_TMP/bad.ltv"
+t_run "harmonics out of order: exit 1 with file:line" 1 "bad.ltv:6: k = 2, want 1" "$B/floquet" "$T_TMP/bad.ltv"
+printf '# ltv = fourier\n# ndof = 1\n# omega = 2\n# columns: k Mc_1_1 Cc_1_1 Kc_1_1\n0 0 0 1\n' >"$T_TMP/sing.ltv"
+t_run "singular mass matrix: exit 3" 3 "singular" "$B/floquet" "$T_TMP/sing.ltv"
+t_run "not an LTV stream: exit 1" 1 "no '# ltv" "$B/floquet" "$DL_TOP/datasets/params/supercritical.par"
+t_run "Fourier stream into fourier-approx: exit 1" 1 "already a Fourier stream" "$B/fourier-approx" "$T_TMP/f.ltv"
+if [ -w /dev/full ]; then
+	t_run "write error to /dev/full: exit 4" 4 "write error" sh -c "\"$B/floquet\" \"$T_TMP/f.ltv\" >/dev/full"
+fi
+"$B/floquet" -o "$T_TMP/nofile" "$T_TMP/sing.ltv" 2>/dev/null
+[ ! -e "$T_TMP/nofile" ] && [ -z "$(ls "$T_TMP" | grep nofile)" ]; t_ok $? "no -o file left behind on failure"
+"$B/floquet" --help >/dev/null; t_ok $? "--help exits 0"
+"$B/harmonic-balance" --version | grep -q "harmonic-balance"; t_ok $? "--version"
+t_done

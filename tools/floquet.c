@@ -1,0 +1,267 @@
+/* floquet: Floquet multipliers, exponents and natural frequencies of a
+ * periodic linear system, with the consistency checks theory gives.
+ *
+ * Synopsis
+ *   floquet [--method cvode-adams|cvode-bdf|arkode-erk] [--rtol R] [--atol A]
+ *           [--max-steps N] [--mode-samples N] [--fixed MU]...
+ *           [--digits N] [-o FILE] [FILE]
+ *
+ * The maths (docs/floquet.md, lib/floquet.h)
+ *   s = (x, x'), s' = A(t) s, A = [0 I; -M^-1 K  -M^-1 C], period T = 2 pi/w.
+ *   Monodromy Phi(T): Phi' = A Phi, Phi(0) = I, all 2n columns in one ODE
+ *   of size (2n)^2, stopped exactly at T.  Multipliers mu = eig Phi(T)
+ *   (LAPACK dgeev); exponents lambda = Log(mu)/T + i k w on the branch k
+ *   whose Floquet mode's periodic part is dominated by its mean (column
+ *   'dominance': that harmonic's energy share, 1 = pure); f_hz = Im lambda /
+ *   2 pi.  Stable when every |mu| < 1; stability_margin = 1 - max |mu|.
+ *   Checks in the header: Liouville, det Phi(T) = exp(int_0^T tr A dt)
+ *   (relative residual), and for each multiplier theory fixes (header key
+ *   fixed_multipliers of the input, e.g. the driveline's rigid-body 1, or
+ *   --fixed MU) the distance of the nearest computed one.
+ *
+ * Input: either form of docs/ltv-format.md (linearize's samples, used by
+ * trigonometric interpolation, or fourier-approx's coefficients).
+ *
+ * Output: one row per multiplier, sorted by im_lambda then re_lambda:
+ *   re_mu im_mu abs_mu re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] branch dominance
+ *
+ * Example
+ *   linearize --model mathieu --set a=1 --set q=0.5 --set c=0.1 \
+ *     | fourier-approx --order 4 | floquet
+ */
+#include "floquet.h"   /* before <complex.h>: integ.h names a parameter I */
+
+#include <complex.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ltv.h"
+#include "num.h"
+#include "stream.h"
+
+static const char *prog = "floquet";
+
+#define MAX_FIXED 16
+
+typedef struct {
+	dl_floquet_opts fo;
+	double fixed[MAX_FIXED];
+	int nfixed, digits;
+	const char *in, *out;
+} options;
+
+static void usage(FILE *f)
+{
+	fprintf(f,
+	        "usage: %s [options] [FILE]\n"
+	        "Floquet multipliers, exponents and natural frequencies of a periodic linear system.\n\n"
+	        "  --method NAME           cvode-adams (default), cvode-bdf, arkode-erk\n"
+	        "  --rtol R, --atol A      integrator tolerances (default 1e-13, 1e-15)\n"
+	        "  --max-steps N           steps allowed between two mode samples\n"
+	        "  --mode-samples N        samples of each mode's periodic part (power of 2, default 64)\n"
+	        "  --fixed MU              a multiplier theory fixes: report its drift (repeatable;\n"
+	        "                          the input's fixed_multipliers header adds to these)\n"
+	        "  --digits N              significant digits (default 17: round trip)\n"
+	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
+	        "  -h, --help              this text\n"
+	        "  --version               version\n\n"
+	        "Reads FILE or stdin (linearize or fourier-approx streams).\n"
+	        "Example: linearize --model mathieu --set a=1 --set q=0.5 | fourier-approx -n 4 | %s\n",
+	        prog, prog);
+}
+
+enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS, O_VERSION };
+
+static int parse(int argc, char **argv, options *o)
+{
+	static const struct option lo[] = {
+		{"method", required_argument, 0, O_METHOD},   {"rtol", required_argument, 0, O_RTOL},
+		{"atol", required_argument, 0, O_ATOL},       {"max-steps", required_argument, 0, O_MAXSTEPS},
+		{"mode-samples", required_argument, 0, O_MODES}, {"fixed", required_argument, 0, O_FIXED},
+		{"digits", required_argument, 0, O_DIGITS},   {"output", required_argument, 0, 'o'},
+		{"help", no_argument, 0, 'h'},                {"version", no_argument, 0, O_VERSION},
+		{0, 0, 0, 0}};
+	int c, bad = 0;
+	long l;
+	double d;
+
+	memset(o, 0, sizeof *o);
+	dl_floquet_opts_default(&o->fo);
+	o->digits = 17;
+	opterr = 0;
+	while ((c = getopt_long(argc, argv, ":o:h", lo, NULL)) != -1) {
+		switch (c) {
+		case O_METHOD:
+			if (dl_integ_method_parse(optarg, &o->fo.method) != 0)
+				fprintf(stderr, "%s: --method %s: want cvode-adams, cvode-bdf or arkode-erk\n", prog, optarg), bad = 1;
+			break;
+		case O_RTOL:
+		case O_ATOL:
+			if (dl_parse_double(optarg, &d) != 0 || !(d > 0) || d >= 1)
+				fprintf(stderr, "%s: --%s %s: want a tolerance in (0, 1)\n", prog, c == O_RTOL ? "rtol" : "atol",
+				        optarg), bad = 1;
+			else
+				*(c == O_RTOL ? &o->fo.rtol : &o->fo.atol) = d;
+			break;
+		case O_MAXSTEPS:
+			if (dl_parse_long(optarg, &l) != 0 || l < 1)
+				fprintf(stderr, "%s: --max-steps %s: want a positive integer\n", prog, optarg), bad = 1;
+			else
+				o->fo.max_steps = l;
+			break;
+		case O_MODES:
+			if (dl_parse_long(optarg, &l) != 0 || l < 8 || l > 1 << 16 || (l & (l - 1)))
+				fprintf(stderr, "%s: --mode-samples %s: want a power of 2 in 8..65536\n", prog, optarg), bad = 1;
+			else
+				o->fo.nsamp = (int)l;
+			break;
+		case O_FIXED:
+			if (dl_parse_double(optarg, &d) != 0)
+				fprintf(stderr, "%s: --fixed %s: not a number\n", prog, optarg), bad = 1;
+			else if (o->nfixed == MAX_FIXED)
+				fprintf(stderr, "%s: --fixed: at most %d\n", prog, MAX_FIXED), bad = 1;
+			else
+				o->fixed[o->nfixed++] = d;
+			break;
+		case O_DIGITS:
+			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
+				fprintf(stderr, "%s: --digits %s: want 1..17\n", prog, optarg), bad = 1;
+			else
+				o->digits = (int)l;
+			break;
+		case 'o': o->out = optarg; break;
+		case 'h': usage(stdout); exit(0);
+		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
+		case ':': fprintf(stderr, "%s: option %s needs a value\n", prog, argv[optind - 1]); bad = 1; break;
+		default: fprintf(stderr, "%s: unknown option %s\n", prog, argv[optind - 1]); bad = 1; break;
+		}
+	}
+	if (optind < argc)
+		o->in = argv[optind++];
+	if (optind < argc)
+		fprintf(stderr, "%s: one input file at most ('%s')\n", prog, argv[optind]), bad = 1;
+	if (bad)
+		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
+	return bad ? DL_EUSAGE : DL_OK;
+}
+
+/* Header value of key, looked up also under the upstream prefixes "in.". */
+static const char *meta_up(const dl_reader *r, const char *key)
+{
+	char k[128];
+	for (int depth = 0; depth < 4; depth++) {
+		const char *v;
+		k[0] = '\0';
+		for (int i = 0; i < depth; i++)
+			strcat(k, "in.");
+		strcat(k, key);
+		if ((v = dl_reader_meta(r, k)))
+			return v;
+	}
+	return NULL;
+}
+
+/* Theory's multipliers: --fixed, then the input's list "1" or "1 -1". */
+static int fixed_list(const options *o, const dl_reader *r, double *mu, dl_err *e)
+{
+	int n = 0;
+	const char *s = meta_up(r, "fixed_multipliers");
+	for (int i = 0; i < o->nfixed; i++)
+		mu[n++] = o->fixed[i];
+	if (s) {
+		char buf[256], *tok, *save = NULL;
+		snprintf(buf, sizeof buf, "%s", s);
+		for (tok = strtok_r(buf, " ,", &save); tok && n < MAX_FIXED; tok = strtok_r(NULL, " ,", &save))
+			if (dl_parse_double(tok, &mu[n++]) != 0)
+				return dl_err_set(e, DL_EDATA, "%s: header fixed_multipliers = '%s': not a list of numbers",
+				                  dl_reader_name(r), s);
+	}
+	return n;
+}
+
+int main(int argc, char **argv)
+{
+	options o;
+	dl_err e = {0};
+	dl_ltv L;
+	dl_floquet F;
+	dl_writer *w = NULL;
+	double fixed[MAX_FIXED], tolmu;
+	int code, nfixed;
+
+	memset(&L, 0, sizeof L);
+	memset(&F, 0, sizeof F);
+	if ((code = parse(argc, argv, &o)) != DL_OK)
+		return code;
+	if ((code = dl_ltv_read(o.in, &L, &e)) != DL_OK)
+		goto out;
+	if ((nfixed = fixed_list(&o, L.hdr, fixed, &e)) < 0) {
+		code = DL_EDATA;
+		goto out;
+	}
+	if ((code = dl_floquet_compute(&L, &o.fo, &F, &e)) != DL_OK) {
+		dl_err_prefix(&e, "%s: monodromy over T = %.9g s", dl_reader_name(L.hdr), F.T);
+		if (code == DL_ENUM)
+			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg), " (try --method cvode-bdf or a looser --rtol)");
+		goto out;
+	}
+	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+		code = e.code;
+		goto out;
+	}
+	dl_writer_meta(w, "tool", "%s", prog);
+	dl_writer_meta(w, "version", "%s", DL_VERSION);
+	dl_writer_meta_from(w, L.hdr, "in.");
+	dl_writer_meta(w, "in.file", "%s", dl_reader_name(L.hdr));
+	dl_writer_meta(w, "method", "%s", dl_integ_method_name(o.fo.method));
+	dl_writer_meta_double(w, "rtol", o.fo.rtol);
+	dl_writer_meta_double(w, "atol", o.fo.atol);
+	dl_writer_meta(w, "mode_samples", "%d", o.fo.nsamp);
+	dl_writer_meta(w, "ndof", "%d", F.n);
+	dl_writer_meta_double(w, "omega", F.omega);
+	dl_writer_meta_double(w, "period", F.T);
+	dl_writer_meta(w, "integrator_steps", "%ld", F.stats.steps);
+	dl_writer_meta(w, "integrator_rhs_evals", "%ld", F.stats.rhs_evals);
+	dl_writer_comment(w, "Liouville: det Phi(T) against exp(int_0^T tr A dt)");
+	dl_writer_meta_double(w, "liouville_det", F.det);
+	dl_writer_meta_double(w, "liouville_exp_int_trA", exp(F.trA_int));
+	dl_writer_meta_double(w, "liouville_rel_residual", F.liouville_rel);
+	for (int i = 0; i < nfixed; i++) {
+		int j = dl_floquet_nearest(&F, fixed[i]);
+		char k[48];
+		snprintf(k, sizeof k, "fixed_mu_%d", i + 1);
+		dl_writer_meta_double(w, k, fixed[i]);
+		snprintf(k, sizeof k, "fixed_mu_%d_drift", i + 1);
+		dl_writer_meta_double(w, k, cabs(F.mu[j] - fixed[i]));
+	}
+	/* |mu| = 1 within what the Liouville residual says we can resolve */
+	tolmu = fmax(10 * F.liouville_rel, 100 * o.fo.rtol);
+	dl_writer_meta_double(w, "max_abs_mu", F.max_abs_mu);
+	dl_writer_meta_double(w, "stability_margin", 1 - F.max_abs_mu);
+	dl_writer_meta_double(w, "marginal_tolerance", tolmu);
+	dl_writer_meta(w, "stable", "%s", F.max_abs_mu > 1 + tolmu ? "no" : F.max_abs_mu >= 1 - tolmu ? "marginal" : "yes");
+	dl_writer_comment(w, "time: integration %.3g s, eigen and modes %.3g s", F.secs_integ, F.secs_eig);
+	dl_writer_comment(w, "branch rule: lambda = Log(mu)/T + i branch omega, the branch whose mode's periodic part "
+	                  "is dominated by its mean (dominance = energy share of that harmonic)");
+	dl_writer_columns(w, "re_mu im_mu abs_mu re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] branch dominance");
+	for (int j = 0; j < F.n2; j++) {
+		double row[8] = { creal(F.mu[j]), cimag(F.mu[j]), cabs(F.mu[j]), creal(F.lambda[j]), cimag(F.lambda[j]),
+		                  cimag(F.lambda[j]) / (2 * M_PI), F.branch[j], F.dominance[j] };
+		dl_writer_row(w, row, 8);
+	}
+out:
+	if (w) {
+		dl_err ce = {0};
+		int cc = dl_writer_close(w, code == DL_OK, &ce);
+		if (code == DL_OK && cc != DL_OK)
+			code = cc, e = ce;
+	}
+	if (code != DL_OK)
+		dl_err_print(prog, &e);
+	dl_floquet_free(&F);
+	dl_ltv_free(&L);
+	return code;
+}

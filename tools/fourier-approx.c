@@ -1,0 +1,170 @@
+/* fourier-approx: Fourier coefficients of every entry of a sampled periodic
+ * linear system, truncated at order N, and the reconstruction error implied.
+ *
+ * Synopsis
+ *   fourier-approx [--order N] [--verbose] [--digits N] [-o FILE] [FILE]
+ *
+ * The maths (the seed's eqs. 4.8-4.13, docs/ltv-format.md)
+ *   X(t) = Xc_0 + sum_{k=1..N} (Xc_k cos k w t + Xs_k sin k w t)
+ * for every entry X of M, C, K, f, from the ns samples by one FFTW real
+ * transform per entry: Xc_0 = X^_0/ns, Xc_k = 2 Re X^_k/ns,
+ * Xs_k = -2 Im X^_k/ns (X^_{ns/2}/ns, cosine only, at k = ns/2).  Exact for
+ * trigonometric polynomials of degree <= N < ns/2.  The reconstruction
+ * error is max_j |series(t_j) - sample_j| per matrix, absolute and relative
+ * to the matrix's largest sample: written to the header (recon_abs_M, ...,
+ * recon_rel_max) and, with --verbose, to stderr.
+ *
+ * Output: the "fourier" form, one record per harmonic k = 0..N:
+ *   k  Mc_i_j Cc_i_j Kc_i_j fc_i  Ms_i_j Cs_i_j Ks_i_j fs_i
+ * (entries row-major, units those of the input's columns).
+ *
+ * Example
+ *   linearize --model 3dof -p datasets/params/supercritical.par --omega 200 \
+ *     | fourier-approx --order 6 | floquet
+ */
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ltv.h"
+#include "num.h"
+#include "stream.h"
+
+static const char *prog = "fourier-approx";
+
+typedef struct {
+	long order;    /* -1: ns/2 */
+	int verbose, digits;
+	const char *in, *out;
+} options;
+
+static void usage(FILE *f)
+{
+	fprintf(f,
+	        "usage: %s [options] [FILE]\n"
+	        "Fourier coefficients (order N) of a sampled periodic linear system (linearize's stream).\n\n"
+	        "  -n, --order N           truncation order (default 8; 'full': nsamples/2)\n"
+	        "  -v, --verbose           print the reconstruction error on stderr too\n"
+	        "  --digits N              significant digits (default 17: round trip)\n"
+	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
+	        "  -h, --help              this text\n"
+	        "  --version               version\n\n"
+	        "Reads FILE or stdin.  Example: linearize --model mathieu --set q=1 | %s -n 4 | floquet\n",
+	        prog, prog);
+}
+
+enum { O_DIGITS = 256, O_VERSION };
+
+static int parse(int argc, char **argv, options *o)
+{
+	static const struct option lo[] = {
+		{"order", required_argument, 0, 'n'},   {"verbose", no_argument, 0, 'v'},
+		{"digits", required_argument, 0, O_DIGITS}, {"output", required_argument, 0, 'o'},
+		{"help", no_argument, 0, 'h'},          {"version", no_argument, 0, O_VERSION},
+		{0, 0, 0, 0}};
+	int c, bad = 0;
+	long l;
+
+	memset(o, 0, sizeof *o);
+	o->order = 8;
+	o->digits = 17;
+	opterr = 0;
+	while ((c = getopt_long(argc, argv, ":n:vo:h", lo, NULL)) != -1) {
+		switch (c) {
+		case 'n':
+			if (strcmp(optarg, "full") == 0)
+				o->order = -1;
+			else if (dl_parse_long(optarg, &l) != 0 || l < 0 || l > 1 << 20)
+				fprintf(stderr, "%s: --order %s: want an integer >= 0 or 'full'\n", prog, optarg), bad = 1;
+			else
+				o->order = l;
+			break;
+		case 'v': o->verbose = 1; break;
+		case O_DIGITS:
+			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
+				fprintf(stderr, "%s: --digits %s: want 1..17\n", prog, optarg), bad = 1;
+			else
+				o->digits = (int)l;
+			break;
+		case 'o': o->out = optarg; break;
+		case 'h': usage(stdout); exit(0);
+		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
+		case ':': fprintf(stderr, "%s: option %s needs a value\n", prog, argv[optind - 1]); bad = 1; break;
+		default: fprintf(stderr, "%s: unknown option %s\n", prog, argv[optind - 1]); bad = 1; break;
+		}
+	}
+	if (optind < argc)
+		o->in = argv[optind++];
+	if (optind < argc)
+		fprintf(stderr, "%s: one input file at most ('%s')\n", prog, argv[optind]), bad = 1;
+	if (bad)
+		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
+	return bad ? DL_EUSAGE : DL_OK;
+}
+
+int main(int argc, char **argv)
+{
+	static const char *const blk[4] = { "M", "C", "K", "f" };
+	options o;
+	dl_err e = {0};
+	dl_ltv L;
+	dl_writer *w = NULL;
+	double err[4], scale[4], relmax = 0;
+	int code;
+
+	memset(&L, 0, sizeof L);
+	if ((code = parse(argc, argv, &o)) != DL_OK)
+		return code;
+	if ((code = dl_ltv_read(o.in, &L, &e)) != DL_OK)
+		goto out;
+	if (!L.s) {
+		code = dl_err_set(&e, DL_EDATA, "%s: already a Fourier stream (fourier-approx reads linearize's samples)",
+		                  dl_reader_name(L.hdr));
+		goto out;
+	}
+	if (o.order > L.ns / 2) {
+		code = dl_err_set(&e, DL_EUSAGE, "--order %ld: the stream has %d samples per period, so at most order %d "
+		                  "(sample more finely: linearize --samples)", o.order, L.ns, L.ns / 2);
+		goto out;
+	}
+	if ((code = dl_ltv_fourier(&L, (int)o.order, &e)) != DL_OK)
+		goto out;
+	dl_ltv_recon_error(&L, err, scale);
+	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+		code = e.code;
+		goto out;
+	}
+	dl_writer_meta(w, "tool", "%s", prog);
+	dl_writer_meta(w, "version", "%s", DL_VERSION);
+	dl_writer_meta_from(w, L.hdr, "in.");
+	dl_writer_meta(w, "in.file", "%s", dl_reader_name(L.hdr));
+	dl_writer_meta(w, "method", "FFTW r2c of each entry's %d samples, truncated at order %d", L.ns, L.order);
+	for (int b = 0; b < 4; b++) {
+		char k[32];
+		double rel = scale[b] > 0 ? err[b] / scale[b] : 0;
+		snprintf(k, sizeof k, "recon_abs_%s", blk[b]);
+		dl_writer_meta_double(w, k, err[b]);
+		snprintf(k, sizeof k, "recon_rel_%s", blk[b]);
+		dl_writer_meta_double(w, k, rel);
+		if (rel > relmax)
+			relmax = rel;
+		if (o.verbose)
+			fprintf(stderr, "%s: order %d: %s: max |error| %.3e (%.3e of max |%s| = %.6g)\n", prog, L.order, blk[b],
+			        err[b], rel, blk[b], scale[b]);
+	}
+	dl_writer_meta_double(w, "recon_rel_max", relmax);
+	code = dl_ltv_write(w, &L, "fourier", &e);
+out:
+	if (w) {
+		dl_err ce = {0};
+		int cc = dl_writer_close(w, code == DL_OK, &ce);
+		if (code == DL_OK && cc != DL_OK)
+			code = cc, e = ce;
+	}
+	if (code != DL_OK)
+		dl_err_print(prog, &e);
+	dl_ltv_free(&L);
+	return code;
+}

@@ -1,0 +1,256 @@
+/* harmonic-balance: natural frequencies of a periodic linear system by
+ * harmonic balance: the seed's single-harmonic form or Hill's method.
+ *
+ * Synopsis
+ *   harmonic-balance [--harmonics H | --seed-form] [--all] [--compare HMAX]
+ *                    [--digits N] [-o FILE] [FILE]
+ *
+ * The maths (docs/floquet.md, lib/hill.h)
+ *   x = e^{lambda t} q(t), q on the basis 1, cos k w t, sin k w t (k <= H;
+ *   --seed-form: cos w t, sin w t only, the seed's eqs. 4.20-4.26), Galerkin
+ *   projection: (M_L lambda^2 + C_L lambda + K_L) Q = 0, linearised to a
+ *   pencil of size 2 n (2H+1) (seed: 4n) and solved by LAPACK dggev
+ *   (infinite eigenvalues flagged, never divided by beta ~ 0).  Physical
+ *   eigenvalues: eigenvector dominated by harmonic 0 (k_dom = 0), floquet's
+ *   branch rule; with --seed-form every finite one is printed and f_phys_hz
+ *   = (Im lambda + k_dom w)/2 pi undoes the harmonic shift.  A warning says
+ *   when H is too small (physical modes with weight > 1e-6 on |k| = H, or
+ *   not 2n of them).  mu = exp(lambda T), as floquet's multipliers.
+ *
+ * Output: one row per eigenvalue, sorted by im_lambda:
+ *   re_mu im_mu abs_mu re_lambda[1/s] im_lambda[rad/s] f_hz[Hz]
+ *   k_dom central edge f_phys_hz[Hz]
+ * With --compare HMAX: the convergence table against floquet instead,
+ *   H pencil nphys max_abs_err[1/s] max_rel_err edge secs_dggev[s]
+ * (err: each Floquet exponent against the nearest physical Hill one).
+ *
+ * Example
+ *   linearize --model mathieu --set a=4.5 --set q=1 | harmonic-balance --compare 10
+ */
+#include "floquet.h"   /* before <complex.h>: integ.h names a parameter I */
+
+#include <complex.h>
+#include <float.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hill.h"
+#include "ltv.h"
+#include "num.h"
+#include "stream.h"
+
+static const char *prog = "harmonic-balance";
+
+typedef struct {
+	dl_hill_opts ho;
+	int all, digits;
+	long compare;        /* > 0: convergence table up to H = compare */
+	const char *in, *out;
+} options;
+
+static void usage(FILE *f)
+{
+	fprintf(f,
+	        "usage: %s [options] [FILE]\n"
+	        "Natural frequencies of a periodic linear system by harmonic balance (Hill's method).\n\n"
+	        "  -H, --harmonics H       harmonics 0..H (default 8)\n"
+	        "  --seed-form             the seed's form: cos and sin of the base frequency only\n"
+	        "  --all                   print every finite eigenvalue, not only the physical ones\n"
+	        "  --compare HMAX          table of the error against floquet's exponents, H = 0..HMAX\n"
+	        "  --digits N              significant digits (default 17: round trip)\n"
+	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
+	        "  -h, --help              this text\n"
+	        "  --version               version\n\n"
+	        "Reads FILE or stdin (linearize or fourier-approx streams).\n"
+	        "Example: linearize --model mathieu --set a=4.5 --set q=1 | %s --compare 10\n",
+	        prog, prog);
+}
+
+enum { O_SEED = 256, O_ALL, O_COMPARE, O_DIGITS, O_VERSION };
+
+static int parse(int argc, char **argv, options *o)
+{
+	static const struct option lo[] = {
+		{"harmonics", required_argument, 0, 'H'}, {"seed-form", no_argument, 0, O_SEED},
+		{"all", no_argument, 0, O_ALL},           {"compare", required_argument, 0, O_COMPARE},
+		{"digits", required_argument, 0, O_DIGITS}, {"output", required_argument, 0, 'o'},
+		{"help", no_argument, 0, 'h'},            {"version", no_argument, 0, O_VERSION},
+		{0, 0, 0, 0}};
+	int c, bad = 0, haveH = 0;
+	long l;
+
+	memset(o, 0, sizeof *o);
+	o->ho.H = 8;
+	o->digits = 17;
+	opterr = 0;
+	while ((c = getopt_long(argc, argv, ":H:o:h", lo, NULL)) != -1) {
+		switch (c) {
+		case 'H':
+			if (dl_parse_long(optarg, &l) != 0 || l < 0 || l > 2000)
+				fprintf(stderr, "%s: --harmonics %s: want an integer 0..2000\n", prog, optarg), bad = 1;
+			else
+				o->ho.H = (int)l, haveH = 1;
+			break;
+		case O_SEED: o->ho.seed_form = 1; break;
+		case O_ALL: o->all = 1; break;
+		case O_COMPARE:
+			if (dl_parse_long(optarg, &l) != 0 || l < 0 || l > 2000)
+				fprintf(stderr, "%s: --compare %s: want an integer 0..2000\n", prog, optarg), bad = 1;
+			else
+				o->compare = l + 1;   /* + 1: 0 means off */
+			break;
+		case O_DIGITS:
+			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
+				fprintf(stderr, "%s: --digits %s: want 1..17\n", prog, optarg), bad = 1;
+			else
+				o->digits = (int)l;
+			break;
+		case 'o': o->out = optarg; break;
+		case 'h': usage(stdout); exit(0);
+		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
+		case ':': fprintf(stderr, "%s: option %s needs a value\n", prog, argv[optind - 1]); bad = 1; break;
+		default: fprintf(stderr, "%s: unknown option %s\n", prog, argv[optind - 1]); bad = 1; break;
+		}
+	}
+	if (o->ho.seed_form && (haveH || o->compare))
+		fprintf(stderr, "%s: --seed-form has no H: drop --harmonics and --compare\n", prog), bad = 1;
+	if (optind < argc)
+		o->in = argv[optind++];
+	if (optind < argc)
+		fprintf(stderr, "%s: one input file at most ('%s')\n", prog, argv[optind]), bad = 1;
+	if (bad)
+		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
+	return bad ? DL_EUSAGE : DL_OK;
+}
+
+static void header(dl_writer *w, const dl_ltv *L)
+{
+	dl_writer_meta(w, "tool", "%s", prog);
+	dl_writer_meta(w, "version", "%s", DL_VERSION);
+	dl_writer_meta_from(w, L->hdr, "in.");
+	dl_writer_meta(w, "in.file", "%s", dl_reader_name(L->hdr));
+	dl_writer_meta(w, "ndof", "%d", L->n);
+	dl_writer_meta_double(w, "omega", L->omega);
+	dl_writer_meta_double(w, "period", dl_ltv_period(L));
+}
+
+static int eigenvalues(const options *o, const dl_ltv *L, dl_writer *w, dl_err *e)
+{
+	dl_hill R;
+	double T = dl_ltv_period(L);
+	int code = dl_hill_compute(L, &o->ho, &R, e);
+
+	if (code != DL_OK) {
+		dl_hill_free(&R);
+		return code;
+	}
+	dl_writer_meta(w, "form", "%s", o->ho.seed_form ? "seed (cos, sin of omega t only)" : "hill");
+	if (!o->ho.seed_form)
+		dl_writer_meta(w, "harmonics", "%d", R.H);
+	dl_writer_meta(w, "pencil_size", "%d", R.np);
+	dl_writer_meta(w, "infinite_eigenvalues", "%d", R.ninf);
+	dl_writer_meta(w, "physical", "%d", R.nphys);
+	dl_writer_meta_double(w, "max_edge_weight", R.max_edge);
+	dl_writer_meta(w, "h_too_small", "%s", R.too_small ? "yes" : "no");
+	dl_writer_comment(w, "time: build %.3g s, dggev %.3g s", R.secs_build, R.secs_eig);
+	dl_writer_columns(w, "re_mu im_mu abs_mu re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] k_dom central edge f_phys_hz[Hz]");
+	if (R.too_small)
+		fprintf(stderr, "%s: warning: H = %d is too small: %d physical eigenvalues (want %d), edge weight %.2g "
+		        "(want <= %.0e); raise --harmonics\n", prog, R.H, R.nphys, 2 * R.n, R.max_edge, DL_HILL_EDGE_TOL);
+	{
+		int cnt = o->all ? R.np : R.nphys;
+		for (int i = 0; i < cnt; i++) {
+			int j = o->all ? i : R.phys[i];
+			double complex l = R.lambda[j], mu;
+			if (!R.finite[j])
+				continue;
+			mu = cexp(l * T);
+			double row[10] = { creal(mu), cimag(mu), cabs(mu), creal(l), cimag(l), cimag(l) / (2 * M_PI), R.kdom[j],
+			                   R.central[j], R.edge[j], (cimag(l) + R.kdom[j] * L->omega) / (2 * M_PI) };
+			dl_writer_row(w, row, 10);
+		}
+	}
+	dl_hill_free(&R);
+	return DL_OK;
+}
+
+static int compare(const options *o, const dl_ltv *L, dl_writer *w, dl_err *e)
+{
+	dl_floquet_opts fo;
+	dl_floquet F;
+	int code;
+
+	dl_floquet_opts_default(&fo);
+	if ((code = dl_floquet_compute(L, &fo, &F, e)) != DL_OK) {
+		dl_err_prefix(e, "floquet reference");
+		dl_floquet_free(&F);
+		return code;
+	}
+	dl_writer_comment(w, "convergence of Hill's physical exponents to floquet's (default tolerances)");
+	for (int j = 0; j < F.n2; j++) {
+		char k[32];
+		snprintf(k, sizeof k, "floquet_lambda_%d", j + 1);
+		dl_writer_meta(w, k, "%.17g %.17g", creal(F.lambda[j]), cimag(F.lambda[j]));
+	}
+	dl_writer_meta_double(w, "floquet_liouville_rel_residual", F.liouville_rel);
+	dl_writer_columns(w, "H pencil nphys max_abs_err[1/s] max_rel_err edge secs_dggev[s]");
+	for (int H = 0; H < o->compare; H++) {
+		dl_hill R;
+		dl_hill_opts ho = { H, 0 };
+		double err = 0, rel = 0;
+		if ((code = dl_hill_compute(L, &ho, &R, e)) != DL_OK) {
+			dl_err_prefix(e, "H = %d", H);
+			dl_hill_free(&R);
+			break;
+		}
+		for (int j = 0; j < F.n2; j++) {
+			double d = INFINITY;
+			for (int i = 0; i < R.nphys; i++)
+				d = fmin(d, cabs(F.lambda[j] - R.lambda[R.phys[i]]));
+			err = fmax(err, d);
+			rel = fmax(rel, d / fmax(cabs(F.lambda[j]), DBL_MIN));
+		}
+		double row[7] = { H, R.np, R.nphys, err, rel, R.max_edge, R.secs_eig };
+		dl_writer_row(w, row, 7);
+		dl_hill_free(&R);
+	}
+	dl_floquet_free(&F);
+	return code;
+}
+
+int main(int argc, char **argv)
+{
+	options o;
+	dl_err e = {0};
+	dl_ltv L;
+	dl_writer *w = NULL;
+	int code;
+
+	memset(&L, 0, sizeof L);
+	if ((code = parse(argc, argv, &o)) != DL_OK)
+		return code;
+	if ((code = dl_ltv_read(o.in, &L, &e)) != DL_OK)
+		goto out;
+	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+		code = e.code;
+		goto out;
+	}
+	header(w, &L);
+	code = o.compare ? compare(&o, &L, w, &e) : eigenvalues(&o, &L, w, &e);
+	if (code != DL_OK)
+		dl_err_prefix(&e, "%s", dl_reader_name(L.hdr));
+out:
+	if (w) {
+		dl_err ce = {0};
+		int cc = dl_writer_close(w, code == DL_OK, &ce);
+		if (code == DL_OK && cc != DL_OK)
+			code = cc, e = ce;
+	}
+	if (code != DL_OK)
+		dl_err_print(prog, &e);
+	dl_ltv_free(&L);
+	return code;
+}
