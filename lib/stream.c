@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "num.h"
@@ -418,7 +419,10 @@ dl_writer *dl_writer_open(const char *path, int digits, dl_err *e)
 		return dl_err_set(e, DL_ENOMEM, "out of memory"), NULL;
 	}
 	int fd = mkstemp(w->tmp);
-	if (fd < 0 || !(w->f = fdopen(fd, "w"))) {
+	mode_t mask = umask(0);
+	umask(mask);
+	/* mkstemp makes the file 0600: give it the mode a plain fopen would */
+	if (fd < 0 || fchmod(fd, 0666 & ~mask) != 0 || !(w->f = fdopen(fd, "w"))) {
 		dl_err_set(e, DL_EIO, "%s: cannot create: %s", path, strerror(errno));
 		if (fd >= 0) {
 			close(fd);

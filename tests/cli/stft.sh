@@ -76,6 +76,8 @@ t_ok $? "/dev/full: write error, non-zero exit"
 t_ok $? "-o: a failed run leaves no file"
 "$S" -o "$T_TMP/o" "$T_TMP/tone" && cmp -s "$T_TMP/o" "$T_TMP/a"
 t_ok $? "-o FILE: same bytes as stdout"
+[ "$(umask 022; "$S" -o "$T_TMP/o2" "$T_TMP/tone" && stat -c %a "$T_TMP/o2")" = 644 ]
+t_ok $? "-o FILE: mode from the umask (644), not mkstemp's 600"
 "$S" --binary -o "$T_TMP/bin" "$T_TMP/tone"
 skip=$(sed -n 's/^# binary_skip = //p' "$T_TMP/bin" | head -n 1)
 [ "$(wc -c <"$T_TMP/bin")" -eq $((skip + 2050 * 3 * 8)) ] && [ $((skip % 512)) -eq 0 ] &&
