@@ -48,13 +48,13 @@ const char *dl_integ_method_name(dl_integ_method m);
 dl_integ *dl_integ_alloc(int n, dl_rhs_fn f, void *user, double t0, const double *y0,
                          const dl_integ_opts *o, dl_err *e);
 /* Restart from (t0, y0) keeping sizes and options. */
-int dl_integ_reinit(dl_integ *I, double t0, const double *y0, dl_err *e);
+int dl_integ_reinit(dl_integ *it, double t0, const double *y0, dl_err *e);
 /* Advance to (at least) tout and interpolate y(tout) into y. */
-int dl_integ_to(dl_integ *I, double tout, double *y, dl_err *e);
+int dl_integ_to(dl_integ *it, double tout, double *y, dl_err *e);
 /* Advance exactly to tout (stop time), y(tout) into y. */
-int dl_integ_to_exact(dl_integ *I, double tout, double *y, dl_err *e);
-double dl_integ_time(const dl_integ *I);   /* integrator's internal time */
-void dl_integ_get_stats(const dl_integ *I, dl_integ_stats *s);
-void dl_integ_free(dl_integ *I);
+int dl_integ_to_exact(dl_integ *it, double tout, double *y, dl_err *e);
+double dl_integ_time(const dl_integ *it);   /* integrator's internal time */
+void dl_integ_get_stats(const dl_integ *it, dl_integ_stats *s);
+void dl_integ_free(dl_integ *it);
 
 #endif

@@ -1,0 +1,68 @@
+#!/bin/sh
+# bench/sim_bench.sh: simulate against the SciPy peer (bench/sim_peer.py),
+# the integrators against each other at equal accuracy, and the 200 s
+# spin-up against its right-hand-side floor.  All measured in this run.
+# Environment: BIN (tools), FLOOR (rhs_floor binary), PY (/usr/bin/python3).
+set -eu
+BIN=${BIN:-build/bin}
+FLOOR=${FLOOR:-build/bench/rhs_floor}
+PY=${PY:-/usr/bin/python3}
+here=$(dirname "$0")
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+now() { date +%s.%N; }
+el() { echo "$2 - $1" | bc -l; }
+mkdir -p out
+
+echo "# 1. simulate vs SciPy solve_ivp: 3-DOF, supercritical, delta0 = 15 deg, 10 s spin-up,"
+echo "#    rtol 1e-9, atol 1e-13 for both; ours: the whole run writing its 1 kHz text stream;"
+echo "#    peer: the integration alone.  Agreement: max relative difference of dthetaL at t = 1..10 s."
+t0=$(now); "$BIN/simulate" --set delta0_deg=15 --t-end 10 -o "$tmp/ours.txt"; t1=$(now)
+ours=$(el "$t0" "$t1")
+grep -v '^#' "$tmp/ours.txt" | awk 'NR > 1 && ($1 == int($1)) { print $9 }' > "$tmp/ours.speed"
+printf '%-8s %10s %10s %12s %10s\n' peer peer_s ours_s ratio max_rel_diff
+for m in LSODA DOP853 RK45; do
+	"$PY" "$here/sim_peer.py" $m 1e-9 1e-13 10 15 > "$tmp/peer"
+	pw=$(head -n 1 "$tmp/peer" | cut -d' ' -f1)
+	tail -n +2 "$tmp/peer" > "$tmp/peer.speed"
+	d=$(paste "$tmp/ours.speed" "$tmp/peer.speed" | awk '{ r = ($1 - $2) / $2; if (r < 0) r = -r; if (r > m) m = r } END { printf "%.2g", m }')
+	printf '%-8s %10.3f %10.3f %11.1fx %10s\n' $m "$pw" "$ours" "$(echo "$pw / $ours" | bc -l)" "$d"
+done
+
+echo
+echo "# 2. integrators at equal accuracy: 10 s spin-up, error = max |dthetaL - ref| / range"
+echo "#    (ref: cvode-adams at rtol 1e-12, atol 1e-16), atol = 1e-4 rtol, output at 100 Hz"
+"$BIN/simulate" --set delta0_deg=15 --t-end 10 --rate 100 --rtol 1e-12 --atol 1e-16 > "$tmp/ref.txt"
+printf '%-12s %8s %10s %10s %10s\n' method rtol seconds rhs_evals error
+for m in cvode-adams arkode-erk cvode-bdf; do
+	for r in 1e-6 1e-8 1e-10; do
+		a=$(echo "$r" | awk '{ printf "%g", $1 * 1e-4 }')
+		t0=$(now)
+		if "$BIN/simulate" --set delta0_deg=15 --t-end 10 --rate 100 --rtol $r --atol $a --method $m --stats \
+			> "$tmp/m.txt" 2> "$tmp/st"; then
+			t1=$(now)
+			ev=$(sed -n 's/.* \([0-9]*\) rhs evaluations.*/\1/p' "$tmp/st")
+			er=$(paste "$tmp/m.txt" "$tmp/ref.txt" | awk '!/^#/ { d = $9 - $27; if (d < 0) d = -d; if (d > e) e = d; if ($27 > hi) hi = $27 } END { printf "%.2g", e / hi }')
+			printf '%-12s %8s %10.3f %10s %10s\n' $m $r "$(el "$t0" "$t1")" "$ev" "$er"
+		else
+			printf '%-12s %8s %10s %10s %10s\n' $m $r failed - "$(tail -n 1 "$tmp/st" | cut -c1-60)"
+		fi
+	done
+done
+
+echo
+echo "# 3. 200 s 3-DOF spin-up at rtol 1e-8 (atol 1e-12) against its RHS floor"
+ns=$("$FLOOR" 3dof 3000000 2>/dev/null)
+t0=$(now); "$BIN/simulate" --set delta0_deg=15 --t-end 200 --rtol 1e-8 --atol 1e-12 --rate 1 --stats > /dev/null 2> "$tmp/st"; t1=$(now)
+w1=$(el "$t0" "$t1")
+t0=$(now); "$BIN/simulate" --set delta0_deg=15 --t-end 200 --rtol 1e-8 --atol 1e-12 -o "$tmp/big.txt"; t1=$(now)
+wk=$(el "$t0" "$t1")
+ev=$(sed -n 's/.* \([0-9]*\) rhs evaluations.*/\1/p' "$tmp/st")
+st=$(sed -n 's/.*: \([0-9]*\) steps.*/\1/p' "$tmp/st")
+floor=$(echo "$ev * $ns / 1000000000" | bc -l)
+echo "rhs cost: $ns ns per evaluation (bench/rhs_floor)"
+echo "steps: $st, rhs evaluations: $ev, per torsional period (127.6 Hz): $(echo "$ev / (200 * 127.6)" | bc -l | cut -c1-6)"
+echo "RHS floor: $(printf '%.3f' "$floor") s"
+echo "integration only (1 sample/s): $(printf '%.3f' "$w1") s = $(printf '%.2f' "$(echo "$w1 / $floor" | bc -l)") x floor"
+echo "with the 1 kHz text stream:    $(printf '%.3f' "$wk") s = $(printf '%.2f' "$(echo "$wk / $floor" | bc -l)") x floor"
+echo "wall time shares (1 kHz run): RHS $(printf '%.0f' "$(echo "100 * $floor / $wk" | bc -l)")%, integrator $(printf '%.0f' "$(echo "100 * ($w1 - $floor) / $wk" | bc -l)")%, output $(printf '%.0f' "$(echo "100 * ($wk - $w1) / $wk" | bc -l)")%"
