@@ -53,8 +53,8 @@ TESTS := $(filter-out $(BUILD)/tests/tap,$(TESTS))
 # The whole suite: plain build, then the same under AddressSanitizer and
 # UndefinedBehaviorSanitizer.  TAP through prove.
 check: all tests
-	$(MAKE) BUILD=build/san SAN=1 all tests
-	tests/run build build/san
+	$(MAKE) BUILD=$(BUILD)/san SAN=1 all tests
+	tests/run $(BUILD) $(BUILD)/san
 
 # headline: see mk/headline.mk
 

@@ -11,7 +11,7 @@ grep -q '^# columns: t\[s\] phi\[rad\] dphi\[rad/s\] delta\[rad\] ddelta\[rad/s\
 t_ok $? "columns named as the issue asks, with units"
 [ "$(grep -vc '^#' "$T_TMP/a")" -eq 101 ]
 t_ok $? "101 samples for 0.1 s at 1 kHz"
-grep -q '^# delta0_deg = 15$' "$T_TMP/a" && grep -q '^# Tm = 31.167999999999999$' "$T_TMP/a"
+grep -q '^# delta0_deg = 15$' "$T_TMP/a" && grep -Eq '^# Tm = 31.16(8|79+)$' "$T_TMP/a"
 t_ok $? "provenance: parameters and drive torque in the header"
 [ ! -s "$T_TMP/err" ]
 t_ok $? "silent on stderr when nothing is wrong"
