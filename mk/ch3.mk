@@ -60,3 +60,9 @@ out/tables/torque-readings.txt: $(READ_RUNS) scripts/torque-readings
 	scripts/torque-readings $(READ_RUNS) > $@
 tables: out/tables/torque-readings.txt
 .PHONY: figures-ch3
+
+# passage or capture, final and largest output speed, for every chapter 3 run
+out/tables/ch3-runs.txt: $(foreach f,$(CH3_FIGS),$(RUN)/$(call fig_run,$f).txt) scripts/torque-readings
+	@mkdir -p $(@D)
+	scripts/torque-readings $(filter %.txt,$^) > $@
+tables: out/tables/ch3-runs.txt
