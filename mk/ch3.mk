@@ -62,7 +62,9 @@ tables: out/tables/torque-readings.txt
 .PHONY: figures-ch3
 
 # passage or capture, final and largest output speed, for every chapter 3 run
-out/tables/ch3-runs.txt: $(foreach f,$(CH3_FIGS),$(RUN)/$(call fig_run,$f).txt) scripts/torque-readings
+# the constant-load runs of Figs. 3.22-3.25 repeated on the subcritical set
+CH3_EXTRA := sub-3dof-d10-p5 sub-3dof-d10-p10 sub-3dof-d10-p12
+out/tables/ch3-runs.txt: $(foreach f,$(CH3_FIGS),$(RUN)/$(call fig_run,$f).txt) $(CH3_EXTRA:%=$(RUN)/%.txt) scripts/torque-readings
 	@mkdir -p $(@D)
 	scripts/torque-readings $(filter %.txt,$^) > $@
 tables: out/tables/ch3-runs.txt
