@@ -1,0 +1,32 @@
+# mk/critical.mk: seed Table 3.2 (critical static misalignment for Dg, 2Dg,
+# 3Dg; supercritical and subcritical sets; slope and bisection methods) and
+# Fig. 3.31.  Each case is one make job, `scripts/sweep --run-case FILE`
+# decoding the job from the file name, so `make -j2 table-3.2` runs them in
+# parallel and scripts/sweep runs the very same jobs under GNU parallel.
+# Extra critical-angle options for every job: make CRIT_FLAGS="--t-end 200".
+CRIT_DIR   := out/ch3/critical
+CRIT_TABLE := out/tables/table-3.2.txt
+CRIT_FIG   := out/figures/fig-3.31.png
+CRIT_SETS  := supercritical subcritical
+CRIT_DG    := 1 2 3
+CRIT_METH  := slope bisect
+CRIT_JOBS  := $(foreach s,$(CRIT_SETS),$(foreach k,$(CRIT_DG),$(foreach m,$(CRIT_METH),$(CRIT_DIR)/$s-dg$k-$m.txt)))
+CRIT_FLAGS ?=
+
+$(CRIT_DIR)/%.txt: $(BUILD)/bin/critical-angle scripts/sweep datasets/params/supercritical.par datasets/params/subcritical.par
+	@mkdir -p $(@D)
+	BIN=$(BUILD)/bin CRIT_FLAGS='$(CRIT_FLAGS)' scripts/sweep --run-case $@
+
+$(CRIT_TABLE): $(CRIT_JOBS) scripts/sweep
+	@mkdir -p $(@D)
+	scripts/sweep --assemble $(CRIT_JOBS) > $@
+
+$(CRIT_FIG): $(CRIT_TABLE) plots/critical.gp
+	@mkdir -p $(@D)
+	gnuplot -e "in='$<'; out='$@'" plots/critical.gp
+
+table-3.2: $(CRIT_TABLE)
+fig-3.31: $(CRIT_FIG)
+tables: table-3.2
+figures: fig-3.31
+.PHONY: table-3.2 fig-3.31

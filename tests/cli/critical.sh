@@ -1,0 +1,104 @@
+#!/bin/sh
+# critical-angle and scripts/sweep end to end, kept short: the spin-ups
+# start at 370 rad/s just below the supercritical resonance (400.8 rad/s)
+# with a 10 s horizon and coarse tolerances, so that every run takes a
+# fraction of a second even under the sanitizers.  The numbers of Table 3.2
+# come from `make table-3.2` (docs/critical-angle.md), not from here.
+. "$(dirname "$0")/lib.sh"
+C="$DL_BIN/critical-angle"
+P="$DL_TOP/datasets/params"
+FAST="--speed-init 370 --rtol 1e-7 --atol 1e-10"
+
+# bisection: table, header, bracket
+"$C" --method bisect -p "$P/supercritical.par" $FAST --t-end 10 --tol-deg 3 --dg-multiples 1,2 >"$T_TMP/b" 2>"$T_TMP/err"
+t_ok $? "bisect runs on the supercritical set"
+grep -q '^# columns: case Dg_multiple delta0_crit_deg method bracket_deg lo_deg hi_deg t_horizon\[s\]' "$T_TMP/b"
+t_ok $? "columns named as the issue asks"
+grep -q '^# t_horizon = 10$' "$T_TMP/b" && grep -q '^# rule: passage when the mean output speed' "$T_TMP/b"
+t_ok $? "the horizon and the rule are in the header"
+[ "$(grep -vc '^#' "$T_TMP/b")" -eq 2 ]
+t_ok $? "one row per Dg multiple"
+awk '!/^#/ && NF { if ($1 != "supercritical" || $4 != "bisect") bad = 1
+	if (!($6 <= $3 && $3 <= $7)) bad = 1          # crit inside [lo, hi]
+	d = $5 - ($7 - $6); if (d > 1e-12 || d < -1e-12) bad = 1
+	if ($5 > 3) bad = 1                             # bracket within the tolerance
+	if ($8 != 10) bad = 1 } END { exit bad }' "$T_TMP/b"
+t_ok $? "rows: case name, crit inside its bracket, bracket_deg = hi - lo <= tol, horizon"
+awk '!/^#/ && NF { v[++n] = $3 } END { exit !(n == 2 && v[2] < v[1]) }' "$T_TMP/b"
+t_ok $? "a larger viscous load lowers the critical angle (seed's trend)"
+[ ! -s "$T_TMP/err" ]
+t_ok $? "silent on stderr without --progress"
+
+# slope: a fast drift, a short tail
+"$C" --method slope -p "$P/supercritical.par" $FAST --drift -1 --block 0.5 --after 3 >"$T_TMP/s" 2>"$T_TMP/err"
+t_ok $? "slope runs"
+grep -q '^# drift_deg_per_s = -1$' "$T_TMP/s" && grep -q 'slope: knee t_k = ' "$T_TMP/s"
+t_ok $? "slope: drift and knee in the header"
+awk '!/^#/ && NF { d = $5 - 0.5; exit !($4 == "slope" && d < 1e-9 && d > -1e-9) }' "$T_TMP/s"
+t_ok $? "slope: bracket = |drift| x block"
+
+# a bracket that does not straddle: exit 3, both classifications named
+t_run "bracket not straddling: exit 3" 3 "does not straddle the threshold" \
+	"$C" --method bisect -p "$P/supercritical.par" $FAST --t-end 10 --lo-deg 12 --hi-deg 15
+grep -q 'delta0 = 12 deg: capture' "$T_TMP/err" && grep -q 'delta0 = 15 deg: capture' "$T_TMP/err"
+t_ok $? "the message gives both classifications"
+t_run "slope without passage: exit 3" 3 "no passage by t = " \
+	"$C" --method slope -p "$P/supercritical.par" $FAST --t-end 2
+t_run "integrator failure: exit 3" 3 "failed at t = " \
+	"$C" --method bisect $FAST --t-end 5 --max-steps 3
+
+# command line: exit 2
+t_run "--method is required" 2 "--method slope|bisect is required" "$C"
+t_run "bad --method" 2 "--method rk4: use slope or bisect" "$C" --method rk4
+t_run "bad --integrator" 2 "--integrator rk4" "$C" --method bisect --integrator rk4
+t_run "bad --dg-multiples" 2 "--dg-multiples '1,x'" "$C" --method bisect --dg-multiples 1,x
+t_run "non-positive Dg multiple" 2 "-1 is not positive" "$C" --method bisect --dg-multiples 1,-1
+t_run "empty bracket" 2 "want 0 <= lo < hi < 90" "$C" --method bisect --lo-deg 5 --hi-deg 5
+t_run "positive drift" 2 "--drift 1: must be negative" "$C" --method slope --drift 1
+t_run "every error reported" 2 "--t-end 'abc'" "$C" --method bisect --t-end abc --tol-deg 0
+grep -q -- "--tol-deg 0: must be positive" "$T_TMP/err"
+t_ok $? "...including the second one"
+t_run "unknown --set key" 2 "unknown parameter 'nope'" "$C" --method bisect --set nope=1
+t_run "bad parameter file" 1 "cannot open parameter file" "$C" --method bisect -p "$T_TMP/none.par"
+t_run "--help exits 0" 0 "" "$C" --help
+grep -q '^usage: critical-angle' "$T_TMP/out"
+t_ok $? "--help prints usage on stdout"
+if [ -w /dev/full ]; then
+	t_run "a write error (/dev/full) is an error" 4 "write error" \
+		sh -c "'$C' --method bisect -p '$P/supercritical.par' $FAST --t-end 10 --tol-deg 6 > /dev/full"
+fi
+
+# scripts/sweep: the make jobs under GNU parallel, locally with -j2
+if command -v parallel >/dev/null 2>&1; then
+	CRIT_FLAGS="$FAST --t-end 10 --tol-deg 3" BIN="$DL_BIN" "$DL_TOP/scripts/sweep" -j2 -o "$T_TMP/sw" \
+		--sets supercritical --methods bisect --dg "1 2" --table "$T_TMP/sw/table.txt" >"$T_TMP/out" 2>"$T_TMP/err"
+	t_ok $? "sweep -j2: two jobs under GNU parallel"
+	[ -s "$T_TMP/sw/supercritical-dg1-bisect.txt" ] && [ -s "$T_TMP/sw/supercritical-dg2-bisect.txt" ]
+	t_ok $? "sweep: one table per job, named as make names them"
+	awk -F'\t' 'NR > 1 { n++; if ($7 != 0) bad = 1 } END { exit bad || n != 2 }' "$T_TMP/sw/sweep.log"
+	t_ok $? "sweep: the job log shows two jobs, both exit 0"
+	[ "$(grep -c '^supercritical [12] ' "$T_TMP/sw/table.txt")" -eq 2 ] &&
+		grep -q '^# seed layout' "$T_TMP/sw/table.txt"
+	t_ok $? "sweep: assembled table, long rows and the seed's layout"
+	# the same job through make's entry point gives the same row
+	BIN="$DL_BIN" CRIT_FLAGS="$FAST --t-end 10 --tol-deg 3" "$DL_TOP/scripts/sweep" --run-case "$T_TMP/one/supercritical-dg1-bisect.txt"
+	a=$(grep -v '^#' "$T_TMP/one/supercritical-dg1-bisect.txt" | cut -d' ' -f1-10)
+	b=$(grep -v '^#' "$T_TMP/sw/supercritical-dg1-bisect.txt" | cut -d' ' -f1-10)
+	[ -n "$a" ] && [ "$a" = "$b" ]
+	t_ok $? "sweep --run-case (make's job) reproduces the parallel job's row"
+	t_run "sweep: a bad job name" 2 "want SET-dgK-METHOD.txt" "$DL_TOP/scripts/sweep" --run-case "$T_TMP/x.txt"
+	printf ':\n' >"$T_TMP/hosts"
+	BIN="$DL_BIN" "$DL_TOP/scripts/sweep" --dry-run --sshloginfile "$T_TMP/hosts" >"$T_TMP/out"
+	[ "$(wc -l <"$T_TMP/out")" -eq 12 ]
+	t_ok $? "sweep --dry-run: the 12 jobs of Table 3.2"
+else
+	echo "# skip: GNU parallel not installed, sweep not tested"
+fi
+
+# the figure script draws the assembled table
+if command -v gnuplot >/dev/null 2>&1 && [ -s "$T_TMP/sw/table.txt" ]; then
+	gnuplot -e "in='$T_TMP/sw/table.txt'; out='$T_TMP/fig.png'" "$DL_TOP/plots/critical.gp" 2>"$T_TMP/err" &&
+		[ -s "$T_TMP/fig.png" ]
+	t_ok $? "plots/critical.gp smoke run"
+fi
+t_done
