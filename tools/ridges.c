@@ -3,7 +3,8 @@
  *
  * Synopsis
  *   ridges [--band LO:HI]... [--ridges N] [--max-jump HZ]
- *          [--speed FILE [--speed-col NAME] [--orders 2,4]] [-o FILE] [FILE|-]
+ *          [--speed FILE [--speed-col NAME] [--orders 2,4]]
+ *          [--summary median|max [--window FROM:TO | --last S]] [-o FILE] [FILE|-]
  *
  * Input: an stft stream (--mode psd or magnitude, linear or --db), blocks
  * of "t f value" rows, one block per frame.
@@ -26,6 +27,19 @@
  *   t[s]  then per ridge i (bands in order, N each): f<i>[Hz] p<i>[unit of
  *   the input] found<i> (1 if a peak was taken, 0 if the ridge coasted on
  *   its prediction with height 0), then speed[Hz] and order<k>[Hz] per order.
+ *
+ * Summary (--summary): instead of one row per frame, one row per ridge over
+ * the frames whose centre t lies in the window (--window FROM:TO in s,
+ * either side open; --last S: the last S seconds before the last frame's
+ * centre; default every frame), counting only frames where the ridge found
+ * a peak.  median: f = median of the per-frame interpolated frequency,
+ * f_q1, f_q3 its quartiles (linear interpolation between order statistics,
+ * numpy's default), p the median height, speed the median frame speed and
+ * order<k> = k x that; t_pick the median frame time.  max: the one frame
+ * with the highest peak (a peak-hold reading): its t, f, p and speed;
+ * f_q1 = f_q3 = f.  Columns:
+ *   ridge band_lo[Hz] band_hi[Hz] nframes t_pick[s] f[Hz] f_q1[Hz] f_q3[Hz]
+ *   p[unit] then speed[Hz] order<k>[Hz] with --speed.
  *
  * Example
  *   simulate -p case.par | stft -c dthetaL --db | \
@@ -50,8 +64,11 @@
 typedef struct opts {
 	const char *in, *out, *speed, *speed_col;
 	double lo[MAX_BANDS], hi[MAX_BANDS], orders[MAX_ORDERS], max_jump;
+	double win_lo, win_hi, last; /* summary window; last > 0: relative to the last frame */
 	int nband, nridge, norder, digits;
+	int summary; /* 0 per-frame rows, SUM_MEDIAN, SUM_MAX */
 } opts;
+enum { SUM_MEDIAN = 1, SUM_MAX = 2 };
 
 static void usage(FILE *f)
 {
@@ -63,6 +80,10 @@ static void usage(FILE *f)
 	      "      --speed FILE      stream with the shaft speed (time column t)\n"
 	      "      --speed-col NAME  its speed column, unit rad/s, Hz or rpm [the only one]\n"
 	      "      --orders LIST     orders to draw, e.g. 2,4 [2,4 with --speed]\n"
+	      "      --summary median|max  one row per ridge over a window of frames: the\n"
+	      "                        median interpolated peak, or the highest frame's\n"
+	      "      --window FROM:TO  frames with centre in [FROM, TO] s (either side open)\n"
+	      "      --last S          frames in the last S s before the last frame's centre\n"
 	      "      --digits N        significant digits [17]\n"
 	      "  -o, --output FILE     write FILE (atomically) instead of stdout\n"
 	      "  -h, --help            this help\n"
@@ -75,20 +96,24 @@ static dl_err ue;
 
 static int parse(int argc, char **argv, opts *o)
 {
-	enum { O_BAND = 256, O_RIDGES, O_JUMP, O_SPEED, O_SCOL, O_ORDERS, O_DIGITS, O_VERSION };
+	enum { O_BAND = 256, O_RIDGES, O_JUMP, O_SPEED, O_SCOL, O_ORDERS, O_DIGITS, O_VERSION, O_SUMMARY, O_WINDOW,
+	       O_LAST };
 	static const struct option lo[] = {
 		{"band", required_argument, 0, O_BAND}, {"ridges", required_argument, 0, O_RIDGES},
 		{"max-jump", required_argument, 0, O_JUMP}, {"speed", required_argument, 0, O_SPEED},
 		{"speed-col", required_argument, 0, O_SCOL}, {"orders", required_argument, 0, O_ORDERS},
 		{"digits", required_argument, 0, O_DIGITS}, {"output", required_argument, 0, 'o'},
+		{"summary", required_argument, 0, O_SUMMARY}, {"window", required_argument, 0, O_WINDOW},
+		{"last", required_argument, 0, O_LAST},
 		{"help", no_argument, 0, 'h'}, {"version", no_argument, 0, O_VERSION}, {0, 0, 0, 0}};
-	int c, nbad = 0, have_orders = 0;
+	int c, nbad = 0, have_orders = 0, have_win = 0;
 	long l;
 	double b[2];
 
 	memset(o, 0, sizeof *o);
 	o->nridge = 1;
 	o->digits = 17;
+	o->win_lo = -INFINITY, o->win_hi = INFINITY;
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, ":o:h", lo, NULL)) != -1) {
 		switch (c) {
@@ -130,6 +155,31 @@ static int parse(int argc, char **argv, opts *o)
 			else
 				o->digits = (int)l;
 			break;
+		case O_SUMMARY:
+			if (strcmp(optarg, "median") == 0)
+				o->summary = SUM_MEDIAN;
+			else if (strcmp(optarg, "max") == 0)
+				o->summary = SUM_MAX;
+			else
+				nbad += bad("--summary '%s': want median or max", optarg);
+			break;
+		case O_WINDOW: {
+			char tmp[128], *colon;
+			have_win = 1;
+			snprintf(tmp, sizeof tmp, "%s", optarg);
+			colon = strchr(tmp, ':');
+			if (colon)
+				*colon = '\0';
+			o->win_lo = -INFINITY, o->win_hi = INFINITY;
+			if (!colon || (*tmp && dl_parse_double(tmp, &o->win_lo)) ||
+			    (colon[1] && dl_parse_double(colon + 1, &o->win_hi)) || !(o->win_hi >= o->win_lo))
+				nbad += bad("--window '%s': want FROM:TO in s, FROM <= TO, either may be empty", optarg);
+			break;
+		}
+		case O_LAST:
+			if (dl_parse_double(optarg, &o->last) || !(o->last > 0) || !isfinite(o->last))
+				nbad += bad("--last '%s': want a positive number of seconds", optarg);
+			break;
 		case 'o': o->out = optarg; break;
 		case 'h': usage(stdout); return -1;
 		case O_VERSION: printf("ridges %s\n", DL_VERSION); return -1;
@@ -145,6 +195,10 @@ static int parse(int argc, char **argv, opts *o)
 		o->orders[0] = 2, o->orders[1] = 4;
 		o->norder = 2;
 	}
+	if ((have_win || o->last > 0) && !o->summary)
+		nbad += bad("--window and --last need --summary median|max");
+	if (have_win && o->last > 0)
+		nbad += bad("--window and --last: give one of them");
 	if (o->nband == 0)
 		o->lo[0] = 0, o->hi[0] = INFINITY, o->nband = 1;
 	if (o->nband * o->nridge > MAX_RIDGES)
@@ -277,7 +331,119 @@ typedef struct tracker {
 	speed sp;
 	int logscale;
 	dl_writer *w;
+	double *rows; /* --summary: the per-frame rows, rowlen each */
+	long nrows, caprows;
+	int rowlen;
 } tracker;
+
+static int store_row(tracker *tr, const double *row, int nc)
+{
+	if (tr->nrows == tr->caprows) {
+		long nc2 = tr->caprows ? 2 * tr->caprows : 256;
+		double *a = realloc(tr->rows, (size_t)nc2 * nc * sizeof *a);
+		if (!a)
+			return -1;
+		tr->rows = a;
+		tr->caprows = nc2;
+	}
+	memcpy(tr->rows + tr->nrows * nc, row, nc * sizeof *row);
+	tr->rowlen = nc;
+	tr->nrows++;
+	return 0;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+/* Quantile q of n sorted values, linear between order statistics (numpy's
+ * default, Hyndman-Fan type 7). */
+static double quantile(const double *v, long n, double q)
+{
+	double h = q * (n - 1);
+	long i = (long)floor(h);
+	if (i >= n - 1)
+		return v[n - 1];
+	return v[i] + (h - i) * (v[i + 1] - v[i]);
+}
+
+/* One row per ridge over the frames in the window (see the top comment). */
+static int summarize(tracker *tr, const char *name, dl_err *e)
+{
+	const opts *o = tr->o;
+	int nr = o->nband * o->nridge, nc = tr->rowlen;
+	double lo = o->win_lo, hi = o->win_hi;
+	double *f = NULL, *p = NULL, *t = NULL, *s = NULL;
+	int code = DL_OK;
+
+	if (tr->nrows == 0)
+		return dl_err_set(e, DL_EDATA, "%s: no frames", name);
+	if (o->last > 0)
+		hi = tr->rows[(tr->nrows - 1) * nc], lo = hi - o->last;
+	f = malloc(tr->nrows * sizeof *f), p = malloc(tr->nrows * sizeof *p);
+	t = malloc(tr->nrows * sizeof *t), s = malloc(tr->nrows * sizeof *s);
+	if (!f || !p || !t || !s) {
+		code = dl_err_set(e, DL_ENOMEM, "out of memory");
+		goto done;
+	}
+	for (int i = 0; i < nr; i++) {
+		double out[9 + 1 + MAX_ORDERS];
+		long n = 0, best = -1;
+		int k = 0, b = i / o->nridge;
+		for (long j = 0; j < tr->nrows; j++) {
+			const double *row = tr->rows + j * nc;
+			if (row[0] < lo || row[0] > hi || row[3 + 3 * i] == 0)
+				continue;
+			if (best < 0 || row[2 + 3 * i] > tr->rows[best * nc + 2 + 3 * i])
+				best = j;
+			t[n] = row[0], f[n] = row[1 + 3 * i], p[n] = row[2 + 3 * i];
+			s[n] = o->speed ? row[1 + 3 * nr] : 0;
+			n++;
+		}
+		if (n == 0) {
+			code = dl_err_set(e, DL_EDATA, "%s: ridge %d (band %.9g:%.9g Hz) found no peak in any frame of the window %.9g to %.9g s",
+			                  name, i + 1, o->lo[b], o->hi[b], lo, hi);
+			goto done;
+		}
+		out[k++] = i + 1;
+		out[k++] = o->lo[b];
+		out[k++] = o->hi[b];
+		out[k++] = (double)n;
+		if (o->summary == SUM_MAX) {
+			const double *row = tr->rows + best * nc;
+			out[k++] = row[0];
+			out[k++] = row[1 + 3 * i];
+			out[k++] = row[1 + 3 * i];
+			out[k++] = row[1 + 3 * i];
+			out[k++] = row[2 + 3 * i];
+			if (o->speed)
+				for (int q = 0; q <= o->norder; q++)
+					out[k++] = row[1 + 3 * nr + q];
+		} else {
+			qsort(t, n, sizeof *t, cmp_double);
+			qsort(f, n, sizeof *f, cmp_double);
+			qsort(p, n, sizeof *p, cmp_double);
+			qsort(s, n, sizeof *s, cmp_double);
+			out[k++] = quantile(t, n, 0.5);
+			out[k++] = quantile(f, n, 0.5);
+			out[k++] = quantile(f, n, 0.25);
+			out[k++] = quantile(f, n, 0.75);
+			out[k++] = quantile(p, n, 0.5);
+			if (o->speed) {
+				double sm = quantile(s, n, 0.5);
+				out[k++] = sm;
+				for (int q = 0; q < o->norder; q++)
+					out[k++] = o->orders[q] * sm;
+			}
+		}
+		dl_writer_row(tr->w, out, k);
+	}
+done:
+	free(f), free(p), free(t), free(s);
+	return code;
+}
 
 static int emit(tracker *tr, const frame *fr, const char *name, dl_err *e)
 {
@@ -313,7 +479,12 @@ static int emit(tracker *tr, const frame *fr, const char *name, dl_err *e)
 		for (int k = 0; k < o->norder; k++)
 			row[nc++] = o->orders[k] * s;
 	}
-	dl_writer_row(tr->w, row, nc);
+	if (o->summary) {
+		if (store_row(tr, row, nc) != 0)
+			return dl_err_set(e, DL_ENOMEM, "out of memory");
+	} else {
+		dl_writer_row(tr->w, row, nc);
+	}
 	return DL_OK;
 }
 
@@ -341,7 +512,32 @@ static void header(tracker *tr, const dl_reader *r)
 		dl_writer_meta(tr->w, "speed_col", "%s", o->speed_col ? o->speed_col : "(the only one)");
 		dl_writer_meta_double(tr->w, "speed_window_s", 2 * tr->sp.half);
 	}
+	if (o->summary) {
+		dl_writer_meta(tr->w, "summary", "%s", o->summary == SUM_MAX ?
+		               "max: the frame with the highest peak of each ridge (peak hold)" :
+		               "median: median and quartiles of the per-frame interpolated peak of each ridge");
+		if (o->last > 0)
+			dl_writer_meta(tr->w, "window", "last %s s before the last frame's centre",
+			               (dl_format_double(b, o->last, 17), b));
+		else {
+			char b2[64];
+			dl_format_double(b, o->win_lo, 17), dl_format_double(b2, o->win_hi, 17);
+			dl_writer_meta(tr->w, "window", "frame centres in [%s, %s] s", isfinite(o->win_lo) ? b : "start",
+			               isfinite(o->win_hi) ? b2 : "end");
+		}
+		dl_writer_meta(tr->w, "frames_counted", "those where the ridge found a peak (found = 1)");
+	}
 	dl_writer_meta_from(tr->w, r, "stft.");
+	if (o->summary) {
+		n += snprintf(cols + n, sizeof cols - n, "ridge band_lo[Hz] band_hi[Hz] nframes t_pick[s] f[Hz] f_q1[Hz] f_q3[Hz] p[%s]", u);
+		if (o->speed) {
+			n += snprintf(cols + n, sizeof cols - n, " speed[Hz]");
+			for (int k = 0; k < o->norder; k++)
+				n += snprintf(cols + n, sizeof cols - n, " order%s[Hz]", (dl_format_double(b, o->orders[k], 6), b));
+		}
+		dl_writer_columns(tr->w, cols);
+		return;
+	}
 	n += snprintf(cols + n, sizeof cols - n, "t[s]");
 	for (int bnd = 0; bnd < o->nband; bnd++)
 		for (int i = 0; i < o->nridge; i++, id++)
@@ -424,6 +620,8 @@ int main(int argc, char **argv)
 		code = emit(&tr, &fr, dl_reader_name(r), &e);
 	else
 		code = dl_err_set(&e, DL_EDATA, "%s: no frames", dl_reader_name(r));
+	if (code == DL_OK && o.summary)
+		code = summarize(&tr, dl_reader_name(r), &e);
 done:
 	if (tr.w) {
 		int cc = dl_writer_close(tr.w, code == DL_OK, code == DL_OK ? &e : NULL);
@@ -438,6 +636,7 @@ done:
 	free(tr.sp.v);
 	free(fr.f);
 	free(fr.v);
+	free(tr.rows);
 	dl_reader_free(r);
 	return code;
 }
