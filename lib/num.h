@@ -21,8 +21,11 @@ int dl_parse_long(const char *s, long *out);
  * returns the count, or -1 on a bad item or more than max items. */
 int dl_parse_list(const char *s, double *out, int max);
 
-/* Write x into buf (at least 32 bytes) with `digits` significant digits
- * (17 round-trips every double); returns the length. */
+/* Write x into buf (at least 32 bytes); returns the length.  digits == 17:
+ * the shortest decimal that strtod reads back as x (closest to x among the
+ * shortest), in the %g layout: exponent form (1e-07, 1.5e+20) when the
+ * decimal exponent is < -4 or >= 17, no trailing zeros; at most 24 chars.
+ * Other digits: printf's %.*g.  +-0 prints "0"; inf and nan as %g does. */
 int dl_format_double(char *buf, double x, int digits);
 
 #endif
