@@ -517,3 +517,18 @@ int dl_writer_close(dl_writer *w, int ok, dl_err *e)
 	free(w);
 	return code;
 }
+
+int dl_writer_finish(dl_writer *w, int code, dl_err *e)
+{
+	dl_err ce = {0};
+	int cc;
+	if (!w)
+		return code;
+	cc = dl_writer_close(w, code == DL_OK, &ce);
+	if (code == DL_OK && cc != DL_OK) {
+		if (e)
+			*e = ce;
+		return cc;
+	}
+	return code;
+}

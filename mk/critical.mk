@@ -1,5 +1,5 @@
 # mk/critical.mk: seed Table 3.2 (critical static misalignment for Dg, 2Dg,
-# 3Dg; supercritical and subcritical sets; slope and bisection methods) and
+# 3Dg; supercritical and subcritical sets; slope, bisection and orbit methods) and
 # Fig. 3.31.  Each case is one make job, `scripts/sweep --run-case FILE`
 # decoding the job from the file name, so `make -j2 table-3.2` runs them in
 # parallel and scripts/sweep runs the very same jobs under GNU parallel.
@@ -9,7 +9,7 @@ CRIT_TABLE := out/tables/table-3.2.txt
 CRIT_FIG   := out/figures/fig-3.31.png
 CRIT_SETS  := supercritical subcritical
 CRIT_DG    := 1 2 3
-CRIT_METH  := slope bisect
+CRIT_METH  := slope bisect orbit
 CRIT_JOBS  := $(foreach s,$(CRIT_SETS),$(foreach k,$(CRIT_DG),$(foreach m,$(CRIT_METH),$(CRIT_DIR)/$s-dg$k-$m.txt)))
 CRIT_FLAGS ?=
 

@@ -1,9 +1,10 @@
 /* critical-angle: the critical static misalignment delta0 below which a
  * torque-driven spin-up passes the first torsional resonance (seed section
- * 3.2.2, Table 3.2), by the seed's slope method or by bisection.
+ * 3.2.2, Table 3.2), by the seed's slope method, by bisection on simulated
+ * spin-ups, or by bisection on the torque-speed characteristic (orbit).
  *
  * Synopsis
- *   critical-angle --method slope|bisect [--model 2dof|3dof] [-p FILE]...
+ *   critical-angle --method slope|bisect|orbit [--model 2dof|3dof] [-p FILE]...
  *                  [--set key=value]... [--dg-multiples 1,2,3] [--case NAME]
  *                  [--torque NM | --accel A] [--no-compensation]
  *                  [--twist-init-deg P] [--speed-init W]
@@ -28,6 +29,10 @@
  *           seed eqs. 3.7-3.10, the knee t_k is where s_a peaks (refined
  *           between blocks; searched up to --after s past the passage),
  *           delta0_crit = delta0(t_k), the bracket delta0(t_k -+ block/2).
+ *   orbit:  quasi-static: delta0 passes when the drive torque exceeds the
+ *           peak of Tm_req(Omega), the torque sustaining the periodic orbit
+ *           at mean speed Omega (lib/orbit.h), over [0.5, 1.15] Omega_r;
+ *           bisection as for bisect, no time horizon (t_horizon = 0).
  *
  * Output: a table, one row per case (parameter set x Dg multiple).  Text
  * columns are `case` and `method`; the others are numbers:
@@ -50,6 +55,7 @@
 
 #include "critical.h"
 #include "num.h"
+#include "orbit.h"
 #include "setup.h"
 #include "sim.h"
 #include "stream.h"
@@ -76,7 +82,8 @@ typedef struct {
 	const char *out;
 } options;
 
-enum { M_SLOPE = 1, M_BISECT = 2 };
+enum { M_SLOPE = 1, M_BISECT = 2, M_ORBIT = 3 };
+static const char *method_name[] = {"", "slope", "bisect", "orbit"};
 
 static void usage(FILE *f)
 {
@@ -199,8 +206,10 @@ static int parse(int argc, char **argv, options *o)
 				o->method = M_SLOPE;
 			else if (!strcmp(optarg, "bisect"))
 				o->method = M_BISECT;
+			else if (!strcmp(optarg, "orbit"))
+				o->method = M_ORBIT;
 			else
-				fprintf(stderr, "%s: --method %s: use slope or bisect\n", prog, optarg), bad++;
+				fprintf(stderr, "%s: --method %s: use slope, bisect or orbit\n", prog, optarg), bad++;
 			break;
 		case O_DG:
 			o->ndg = dl_parse_list(optarg, o->dg, MAX_DG);
@@ -287,7 +296,7 @@ static int parse(int argc, char **argv, options *o)
 	if (optind < argc)
 		fprintf(stderr, "%s: unexpected argument '%s'\n", prog, argv[optind]), bad++;
 	if (!o->method)
-		fprintf(stderr, "%s: --method slope|bisect is required\n", prog), bad++;
+		fprintf(stderr, "%s: --method slope|bisect|orbit is required\n", prog), bad++;
 	if (o->have_torque && o->have_accel)
 		fprintf(stderr, "%s: --torque and --accel exclude each other\n", prog), bad++;
 	if (!o->have_accel)
@@ -509,6 +518,59 @@ static int run_bisect(case_ctx *cc, row *rw, dl_writer *w, dl_err *e)
 	return DL_OK;
 }
 
+/* Quasi-static classification: the peak of the torque-speed
+ * characteristic against the drive torque. */
+static int classify_orbit(double d, dl_crit_verdict *v, void *user, dl_err *e)
+{
+	case_ctx *cc = user;
+	const options *o = cc->o;
+	dl_model m;
+	dl_crit_rule r;
+	double Tm, Tpk, Wpk;
+	int code;
+
+	if ((code = case_model(cc, d, &m, e)) != DL_OK)
+		return code;
+	Tm = dl_sim_torque(&m, o->have_torque, o->torque, o->accel, o->compensate);
+	if ((code = case_rule(cc, &m, Tm, &r, e)) != DL_OK)
+		return code;
+	if ((code = dl_orbit_peak_torque(&m, 0.5 * r.Omega_r, 1.15 * r.Omega_r, 40, &Tpk, &Wpk, e)) != DL_OK)
+		return dl_err_prefix(e, "%s, Dg x %g, delta0 = %g deg", cc->casename, cc->dgk, d);
+	memset(v, 0, sizeof *v);
+	v->cls = Tm > Tpk ? DL_CRIT_PASSAGE : DL_CRIT_CAPTURE;
+	v->t = 0;
+	v->wbar = Wpk;
+	v->peak = Tpk;
+	v->Omega_r = r.Omega_r;
+	v->why = Tm > Tpk ? "drive torque above the peak of Tm_req" : "drive torque below the peak of Tm_req";
+	if (o->progress)
+		fprintf(stderr, "%s: %s Dg x %g: delta0 = %.6g deg: peak Tm_req %.6g N m at %.6g rad/s: %s\n", prog,
+		        cc->casename, cc->dgk, d, Tpk, Wpk, dl_crit_class_name(v->cls));
+	return DL_OK;
+}
+
+static int run_orbit(case_ctx *cc, row *rw, dl_writer *w, dl_err *e)
+{
+	const options *o = cc->o;
+	dl_crit_bisect_result br;
+	int code;
+
+	if ((code = dl_params_set(cc->par, "delta0_rate_deg", 0, "critical-angle", e)) != DL_OK)
+		return code;
+	if ((code = dl_crit_bisect(classify_orbit, cc, o->lo, o->hi, o->tol, &br, e)) != DL_OK)
+		return code;
+	rw->crit = br.crit;
+	rw->lo = br.lo;
+	rw->hi = br.hi;
+	rw->t_horizon = 0;
+	rw->runs = br.runs;
+	rw->Omega_r = br.vhi.Omega_r;
+	dl_writer_comment(w, "%s Dg x %g: orbit: lo %.9g deg: peak Tm_req %.9g N m at %.9g rad/s; hi %.9g deg: "
+	                  "peak %.9g N m at %.9g rad/s",
+	                  cc->casename, cc->dgk, br.lo, br.vlo.peak, br.vlo.wbar, br.hi, br.vhi.peak, br.vhi.wbar);
+	return DL_OK;
+}
+
 /* base name of path without directory and ".par" */
 static void base_name(const char *path, char *buf, size_t n)
 {
@@ -584,7 +646,7 @@ int main(int argc, char **argv)
 		dl_writer_meta_double(w, "torque", o.torque);
 	dl_writer_meta(w, "compensation", "%s", o.compensate ? "seed eq. 3.6: Tm = T0 - T_Lc" : "none");
 	dl_writer_meta_double(w, "Tm", dl_sim_torque(&m, o.have_torque, o.torque, o.accel, o.compensate));
-	dl_writer_meta(w, "method", "%s", o.method == M_SLOPE ? "slope" : "bisect");
+	dl_writer_meta(w, "method", "%s", method_name[o.method]);
 	dl_writer_meta(w, "integrator", "%s", dl_integ_method_name(o.sim.integ.method));
 	dl_writer_meta_double(w, "rtol", o.sim.integ.rtol);
 	dl_writer_meta_double(w, "atol", o.sim.integ.atol);
@@ -598,7 +660,15 @@ int main(int argc, char **argv)
 	dl_writer_meta_double(w, "steady_window", o.rule.steady);
 	if (o.rule.steady > 0)
 		dl_writer_meta_double(w, "steady_accel", o.rule.steady_accel);
-	if (o.method == M_BISECT) {
+	if (o.method == M_ORBIT) {
+		dl_writer_meta_double(w, "t_horizon", 0);
+		dl_writer_meta_double(w, "lo_deg", o.lo);
+		dl_writer_meta_double(w, "hi_deg", o.hi);
+		dl_writer_meta_double(w, "tol_deg", o.tol);
+		dl_writer_comment(w, "rule: passage when Tm exceeds the peak of Tm_req(Omega) over [0.5, 1.15] Omega_r "
+		                  "(periodic orbits, quasi-static: no horizon)");
+		dl_writer_comment(w, "bracket_deg = hi_deg - lo_deg: lo_deg passes, hi_deg is captured");
+	} else if (o.method == M_BISECT) {
 		dl_writer_meta_double(w, "t_horizon", o.sim.t_end);
 		dl_writer_meta_double(w, "lo_deg", o.lo);
 		dl_writer_meta_double(w, "hi_deg", o.hi);
@@ -628,14 +698,15 @@ int main(int argc, char **argv)
 		double c0 = cpu_now();
 		FILE *f = dl_writer_file(w);
 		cc.dgk = o.dg[i];
-		code = o.method == M_SLOPE ? run_slope(&cc, &rw, w, &e) : run_bisect(&cc, &rw, w, &e);
+		code = o.method == M_SLOPE ? run_slope(&cc, &rw, w, &e)
+		     : o.method == M_ORBIT ? run_orbit(&cc, &rw, w, &e) : run_bisect(&cc, &rw, w, &e);
 		if (code != DL_OK)
 			break;
 		rw.cpu = cpu_now() - c0;
 		fprintf(f, "%s", cname);
 		put_num(f, cc.dgk, o.digits);
 		put_num(f, rw.crit, o.digits);
-		fprintf(f, " %s", o.method == M_SLOPE ? "slope" : "bisect");
+		fprintf(f, " %s", method_name[o.method]);
 		put_num(f, rw.hi - rw.lo, o.digits);
 		put_num(f, rw.lo, o.digits);
 		put_num(f, rw.hi, o.digits);
@@ -649,14 +720,7 @@ int main(int argc, char **argv)
 	if (code != DL_OK)
 		dl_writer_comment(w, "FAILED: %s", e.msg);
 out:
-	if (w) {
-		dl_err ce = {0};
-		int c2 = dl_writer_close(w, code == DL_OK, &ce);
-		if (code == DL_OK && c2 != DL_OK) {
-			code = c2;
-			e = ce;
-		}
-	}
+	code = dl_writer_finish(w, code, &e);
 	if (code != DL_OK)
 		dl_err_print(prog, &e);
 	dl_params_free(&par);

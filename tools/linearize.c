@@ -37,6 +37,7 @@
 
 #include "ltv.h"
 #include "model.h"
+#include "orbit.h"
 #include "num.h"
 #include "params.h"
 #include "setup.h"
@@ -48,6 +49,7 @@ typedef struct {
 	dl_setup setup;          /* --model, -p, --set (driveline and mathieu alike) */
 	double omega, torque;
 	int have_omega, have_torque;
+	int orbit;               /* --about orbit: linearise about the periodic orbit */
 	long samples;
 	int digits;
 	const char *out;
@@ -63,6 +65,9 @@ static void usage(FILE *f)
 	        "  -s, --set KEY=VALUE     override one parameter (mathieu: a, q, c)\n"
 	        "  --omega RAD_S           driveline: steady input speed Omega [rad/s] (required)\n"
 	        "  --torque NM             driveline: drive torque (default Dg*Omega - T_Lc, the mean load)\n"
+	        "  --about steady|orbit    driveline: linearise about the steady spin q0 = (Omega t, delta0, phi0)\n"
+	        "                          (default, the seed's) or about the exact periodic orbit at mean speed\n"
+	        "                          Omega, whose sustaining torque is found too (no --torque)\n"
 	        "  --samples N             records per period (default 64, >= 2)\n"
 	        "  --digits N              significant digits (default 17: round trip)\n"
 	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
@@ -72,7 +77,7 @@ static void usage(FILE *f)
 	        prog, prog);
 }
 
-enum { O_MODEL = 256, O_OMEGA, O_TORQUE, O_SAMPLES, O_DIGITS, O_VERSION };
+enum { O_MODEL = 256, O_OMEGA, O_TORQUE, O_SAMPLES, O_DIGITS, O_VERSION, O_ABOUT };
 
 static int parse(int argc, char **argv, options *o)
 {
@@ -82,7 +87,7 @@ static int parse(int argc, char **argv, options *o)
 		{"torque", required_argument, 0, O_TORQUE},   {"samples", required_argument, 0, O_SAMPLES},
 		{"digits", required_argument, 0, O_DIGITS},   {"output", required_argument, 0, 'o'},
 		{"help", no_argument, 0, 'h'},                {"version", no_argument, 0, O_VERSION},
-		{0, 0, 0, 0}};
+		{"about", required_argument, 0, O_ABOUT},     {0, 0, 0, 0}};
 	int c, bad = 0;
 	long l;
 	dl_err e = {0};
@@ -124,6 +129,14 @@ static int parse(int argc, char **argv, options *o)
 			else
 				o->digits = (int)l;
 			break;
+		case O_ABOUT:
+			if (strcmp(optarg, "steady") == 0)
+				o->orbit = 0;
+			else if (strcmp(optarg, "orbit") == 0)
+				o->orbit = 1;
+			else
+				fprintf(stderr, "%s: --about %s: want steady or orbit\n", prog, optarg), bad = 1;
+			break;
 		case 'o': o->out = optarg; break;
 		case 'h': usage(stdout); exit(0);
 		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
@@ -136,7 +149,7 @@ static int parse(int argc, char **argv, options *o)
 	if (!o->setup.model)
 		o->setup.model = "3dof";
 	if (strcmp(o->setup.model, "mathieu") == 0) {
-		if (o->have_omega || o->have_torque)
+		if (o->have_omega || o->have_torque || o->orbit)
 			fprintf(stderr, "%s: --omega and --torque are for the driveline models, not mathieu\n", prog), bad = 1;
 	} else if (!dl_model_find(o->setup.model)) {
 		fprintf(stderr, "%s: --model %s: unknown model (mathieu, 2dof, 3dof)\n", prog, o->setup.model);
@@ -187,11 +200,23 @@ out:
 typedef struct {
 	const dl_model *m;
 	double Omega, Tm;
+	const dl_orbit *orbit;   /* NULL: about the steady spin */
+	double worst_resid;
 } drive;
 
 static void drive_fn(double t, double *M, double *C, double *K, double *f, void *user)
 {
-	const drive *d = user;
+	drive *d = user;
+	if (d->orbit) {
+		/* sample_fn calls at t_j = j T / ns, the orbit's own samples */
+		int j = (int)lround(t / d->orbit->T * d->orbit->ns) % d->orbit->ns;
+		double r;
+		dl_orbit_ltv(d->m, d->orbit, j, M, C, K, &r);
+		d->worst_resid = fmax(d->worst_resid, r);
+		for (int i = 0; i < d->orbit->n; i++)
+			f[i] = 0;  /* the orbit is a solution: no forcing */
+		return;
+	}
 	dl_model_ltv(d->m, d->Omega, d->Tm, t, M, C, K, f);
 }
 
@@ -200,6 +225,7 @@ static int driveline(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
 	dl_params p;
 	dl_model m;
 	drive d;
+	dl_orbit orbit = {0};
 	int code;
 
 	if ((code = dl_setup_model(&o->setup, &p, &m, e)) != DL_OK)
@@ -207,6 +233,18 @@ static int driveline(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
 	d.m = &m;
 	d.Omega = o->omega;
 	d.Tm = o->have_torque ? o->torque : m.p.Dg * o->omega - m.p.TLc;
+	d.orbit = NULL;
+	d.worst_resid = 0;
+	if (o->orbit) {
+		if (o->have_torque) {
+			code = dl_err_set(e, DL_EUSAGE, "--about orbit finds its own torque: drop --torque");
+			goto out;
+		}
+		if ((code = dl_orbit_find(&m, o->omega, (int)o->samples, &orbit, e)) != DL_OK)
+			goto out;
+		d.orbit = &orbit;
+		d.Tm = orbit.Tm;
+	}
 	if ((code = dl_ltv_init(L, m.def->ndof, 2 * o->omega, e)) != DL_OK ||
 	    (code = dl_ltv_alloc_samples(L, (int)o->samples, e)) != DL_OK)
 		goto out;
@@ -215,7 +253,14 @@ static int driveline(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
 	dl_setup_write_header(w, &p, &m);
 	dl_writer_meta_double(w, "Omega", o->omega);
 	dl_writer_meta_double(w, "torque", d.Tm);
-	dl_writer_meta(w, "torque_from", "%s", o->have_torque ? "--torque" : "Dg*Omega - T_Lc (mean load)");
+	dl_writer_meta(w, "about", "%s", o->orbit ? "orbit" : "steady");
+	if (o->orbit) {
+		dl_writer_meta(w, "torque_from", "the periodic orbit at mean speed Omega (shooting)");
+		dl_writer_meta(w, "orbit_iterations", "%d", orbit.iterations);
+		dl_writer_meta_double(w, "orbit_scaled_residual", orbit.residual);
+		dl_writer_meta_double(w, "orbit_max_equation_residual", d.worst_resid);
+	} else
+		dl_writer_meta(w, "torque_from", "%s", o->have_torque ? "--torque" : "Dg*Omega - T_Lc (mean load)");
 	{
 		char coords[64] = "";
 		for (int i = 0; i < m.def->ndof; i++)
@@ -224,6 +269,7 @@ static int driveline(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
 	}
 	dl_writer_meta(w, "fixed_multipliers", "1");   /* rigid-body rotation of the free input shaft */
 out:
+	dl_orbit_free(&orbit);
 	dl_params_free(&p);
 	return code;
 }

@@ -266,14 +266,7 @@ int main(int argc, char **argv)
 		fprintf(stderr, "%s: %s: %ld steps, %ld rhs evaluations, %ld error-test failures, last step %.3g s\n",
 		        prog, dl_integ_method_name(o.sim.integ.method), st.steps, st.rhs_evals, st.err_fails, st.h_last);
 out:
-	if (w) {
-		dl_err ce = {0};
-		int cc = dl_writer_close(w, code == DL_OK, &ce);
-		if (code == DL_OK && cc != DL_OK) {
-			code = cc;
-			e = ce;
-		}
-	}
+	code = dl_writer_finish(w, code, &e);
 	if (code != DL_OK)
 		dl_err_print(prog, &e);
 	dl_params_free(&par);

@@ -10,22 +10,11 @@
 #include "setup.h"
 #include "sim.h"
 #include "tap.h"
+#include "testmodel.h"
 
 static dl_model make(const char *name, const char *const *sets, int nset)
 {
-	dl_setup s = {0};
-	dl_params p;
-	dl_model m;
-	dl_err e = {0};
-	s.model = name;
-	for (int i = 0; i < nset; i++)
-		dl_setup_add_set(&s, sets[i], &e);
-	if (dl_setup_model(&s, &p, &m, &e) != DL_OK) {
-		printf("Bail out! %s\n", e.msg);
-		exit(1);
-	}
-	dl_params_free(&p);
-	return m;
+	return test_model(name, NULL, sets, nset);
 }
 
 static dl_sim_opts opts2(double Tm, double t_end, double rate, double rtol, double atol)

@@ -1,0 +1,452 @@
+/* orbit.c: see orbit.h. */
+#include "orbit.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "eig.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_min.h>
+#include <gsl/gsl_multiroots.h>
+
+/* The integrated state: u = (y, S), y = (q, qd) with delta carried as
+ * delta_h = delta - delta0 (3-DOF), S the 2n x (2n+1) sensitivity of y to
+ * (y(0), Tm), row-major. */
+typedef struct {
+	const dl_model *m;
+	int n, N;            /* ndof, 2 ndof */
+	double Tm;
+	double scale[6];     /* natural size of each state component */
+	double tscale;       /* of Tm */
+	dl_err *e;
+} shoot;
+
+static void u_to_q(const shoot *s, const double *y, double *q, double *qd)
+{
+	memcpy(q, y, s->n * sizeof *y);
+	memcpy(qd, y + s->n, s->n * sizeof *y);
+	if (s->n == 3)
+		q[1] += s->m->p.delta0;
+}
+
+/* qdd and its Jacobians: M dqdd = -Jq dq - Jqd dqd + e_phi dTm */
+static int accel_jac(const shoot *s, const double *q, const double *qd, double *qdd, double *Aq, double *Aqd,
+                     double *ATm)
+{
+	int n = s->n;
+	double Jq[9], Jqd[9], M[9], r[3];
+	if (dl_model_accel(s->m, 0, q, qd, s->Tm, qdd, NULL) != 0)
+		return -1;
+	if (!Aq)
+		return 0;
+	dl_model_residual(s->m, 0, q, qd, qdd, s->Tm, r, Jq, Jqd, M);
+	/* solve M X = [-Jq | -Jqd | e_phi] by Gaussian elimination with partial
+	 * pivoting: n <= 3, called once per right-hand side evaluation. */
+	double B[3][7];
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < n; j++) {
+			B[i][j] = -Jq[i * n + j];
+			B[i][n + j] = -Jqd[i * n + j];
+		}
+		B[i][2 * n] = i == 0 ? 1 : 0;
+	}
+	double A[3][3];
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			A[i][j] = M[i * n + j];
+	for (int k = 0; k < n; k++) {
+		int p = k;
+		for (int i = k + 1; i < n; i++)
+			if (fabs(A[i][k]) > fabs(A[p][k]))
+				p = i;
+		if (A[p][k] == 0)
+			return -1;
+		if (p != k) {
+			for (int j = 0; j < n; j++) {
+				double t = A[k][j]; A[k][j] = A[p][j]; A[p][j] = t;
+			}
+			for (int j = 0; j <= 2 * n; j++) {
+				double t = B[k][j]; B[k][j] = B[p][j]; B[p][j] = t;
+			}
+		}
+		for (int i = k + 1; i < n; i++) {
+			double f = A[i][k] / A[k][k];
+			for (int j = k; j < n; j++)
+				A[i][j] -= f * A[k][j];
+			for (int j = 0; j <= 2 * n; j++)
+				B[i][j] -= f * B[k][j];
+		}
+	}
+	for (int k = n - 1; k >= 0; k--)
+		for (int j = 0; j <= 2 * n; j++) {
+			double v = B[k][j];
+			for (int i = k + 1; i < n; i++)
+				v -= A[k][i] * B[i][j];
+			B[k][j] = v / A[k][k];
+		}
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < n; j++) {
+			Aq[i * n + j] = B[i][j];
+			Aqd[i * n + j] = B[i][n + j];
+		}
+		ATm[i] = B[i][2 * n];
+	}
+	return 0;
+}
+
+static int rhs(double t, const double *u, double *du, void *user)
+{
+	const shoot *s = user;
+	int n = s->n, N = s->N, P = N + 1;
+	double q[3], qd[3], qdd[3], Aq[9], Aqd[9], ATm[3];
+	(void)t;
+	u_to_q(s, u, q, qd);
+	if (accel_jac(s, q, qd, qdd, Aq, Aqd, ATm) != 0)
+		return 1;
+	memcpy(du, u + n, n * sizeof *u);
+	memcpy(du + n, qdd, n * sizeof *u);
+	/* dS/dt = A S + [0 ... 0 | b] with A = [[0, I], [Aq, Aqd]], b = (0, ATm) */
+	const double *S = u + N;
+	double *dS = du + N;
+	for (int j = 0; j < P; j++) {
+		for (int i = 0; i < n; i++)
+			dS[i * P + j] = S[(n + i) * P + j];
+		for (int i = 0; i < n; i++) {
+			double v = j == N ? ATm[i] : 0;
+			for (int k = 0; k < n; k++)
+				v += Aq[i * n + k] * S[k * P + j] + Aqd[i * n + k] * S[(n + k) * P + j];
+			dS[(n + i) * P + j] = v;
+		}
+	}
+	return 0;
+}
+
+/* Integrate one period from y0 with torque Tm; y(T) and S(T) out. */
+static int period(shoot *s, double T, const double *y0, double *yT, double *ST)
+{
+	int N = s->N, P = N + 1, nu = N + N * P;
+	double u[6 + 6 * 7];
+	dl_integ_opts io = {DL_CVODE_ADAMS, 1e-12, 1e-15, 200000, 0, -1};
+	memcpy(u, y0, N * sizeof *u);
+	memset(u + N, 0, N * P * sizeof *u);
+	for (int i = 0; i < N; i++)
+		u[N + i * P + i] = 1;
+	dl_integ *it = dl_integ_alloc(nu, rhs, s, 0, u, &io, s->e);
+	if (!it)
+		return -1;
+	int code = dl_integ_to_exact(it, T, u, s->e);
+	dl_integ_free(it);
+	if (code != DL_OK)
+		return -1;
+	memcpy(yT, u, N * sizeof *u);
+	memcpy(ST, u + N, N * P * sizeof *u);
+	return 0;
+}
+
+/* x (scaled unknowns) -> y0, Tm: x_i = y0_{i+1} / scale_{i+1}, x_{N-1} = Tm / tscale */
+static void unpack(const shoot *s, const gsl_vector *x, double *y0)
+{
+	y0[0] = 0;
+	for (int i = 1; i < s->N; i++)
+		y0[i] = gsl_vector_get(x, i - 1) * s->scale[i];
+}
+
+typedef struct {
+	shoot *s;
+	double T;
+} fparams;
+
+static int fdf(const gsl_vector *x, void *par, gsl_vector *f, gsl_matrix *J)
+{
+	fparams *fp = par;
+	shoot *s = fp->s;
+	int N = s->N, P = N + 1;
+	double y0[6], yT[6], ST[6 * 7];
+	unpack(s, x, y0);
+	s->Tm = gsl_vector_get(x, N - 1) * s->tscale;
+	if (period(s, fp->T, y0, yT, ST) != 0)
+		return GSL_EBADFUNC;
+	for (int i = 0; i < N; i++) {
+		double R = yT[i] - y0[i] - (i == 0 ? M_PI : 0);
+		if (f)
+			gsl_vector_set(f, i, R / s->scale[i]);
+		if (J) {
+			for (int j = 1; j < N; j++)  /* d/d y0_j, scaled */
+				gsl_matrix_set(J, i, j - 1, (ST[i * P + j] - (i == j ? 1 : 0)) * s->scale[j] / s->scale[i]);
+			gsl_matrix_set(J, i, N - 1, ST[i * P + N] * s->tscale / s->scale[i]);
+		}
+	}
+	return GSL_SUCCESS;
+}
+
+static int f_only(const gsl_vector *x, void *par, gsl_vector *f) { return fdf(x, par, f, NULL); }
+static int df_only(const gsl_vector *x, void *par, gsl_matrix *J)
+{
+	gsl_vector *f = gsl_vector_alloc(J->size1);
+	int r = fdf(x, par, f, J);
+	gsl_vector_free(f);
+	return r;
+}
+
+int dl_orbit_find(const dl_model *m, double Omega, int ns, dl_orbit *o, dl_err *e)
+{
+	dl_model mm = *m;
+	shoot s;
+	fparams fp;
+	int n = m->def->ndof, N = 2 * n, status, iter = 0;
+	gsl_error_handler_t *old = gsl_set_error_handler_off();
+
+	memset(o, 0, sizeof *o);
+	if (!(Omega > 0) || ns < 2)
+		return dl_err_set(e, DL_EUSAGE, "orbit: Omega = %g must be positive and ns = %d >= 2", Omega, ns);
+	mm.p.delta0_rate = 0;
+	s.m = &mm;
+	s.n = n;
+	s.N = N;
+	s.e = e;
+	/* natural sizes: angle 1e-4 rad of fluctuation, its rate at the 2 Omega beat */
+	for (int i = 0; i < n; i++) {
+		s.scale[i] = 1e-4;
+		s.scale[n + i] = 1e-4 * 2 * Omega;
+	}
+	s.scale[n] = Omega;  /* input speed */
+	s.tscale = 1 + fabs(m->p.Dg * Omega - m->p.TLc);
+	fp.s = &s;
+	fp.T = M_PI / Omega;
+
+	gsl_multiroot_function_fdf F = {f_only, df_only, fdf, (size_t)N, &fp};
+	gsl_vector *x = gsl_vector_alloc(N);
+	gsl_multiroot_fdfsolver *sol = gsl_multiroot_fdfsolver_alloc(gsl_multiroot_fdfsolver_hybridsj, N);
+	int code = DL_OK;
+	if (!x || !sol) {
+		code = dl_err_set(e, DL_ENOMEM, "orbit: out of memory");
+		goto out;
+	}
+	/* initial guess: the steady spin, twist at the static value */
+	gsl_vector_set_zero(x);
+	gsl_vector_set(x, n - 1, Omega / s.scale[n]);           /* phid(0) */
+	if (n == 3)
+		gsl_vector_set(x, 1, m->p.twist0 / s.scale[2]);      /* twist(0) */
+	else
+		gsl_vector_set(x, 0, m->p.twist0 / s.scale[1]);
+	gsl_vector_set(x, N - 1, (m->p.Dg * Omega - m->p.TLc) / s.tscale);
+	if ((status = gsl_multiroot_fdfsolver_set(sol, &F, x)) != GSL_SUCCESS) {
+		if (e && e->code == DL_OK)
+			dl_err_set(e, DL_ENUM, "orbit: first period failed: %s", gsl_strerror(status));
+		code = e ? e->code : DL_ENUM;
+		goto out;
+	}
+	do {
+		iter++;
+		status = gsl_multiroot_fdfsolver_iterate(sol);
+		if (status)
+			break;
+		status = gsl_multiroot_test_residual(sol->f, 1e-9);
+	} while (status == GSL_CONTINUE && iter < 50);
+	{
+		double rmax = 0;
+		for (int i = 0; i < N; i++)
+			rmax = fmax(rmax, fabs(gsl_vector_get(sol->f, i)));
+		o->residual = rmax;
+		/* hybridsj may stop "without progress" once the residual is at the
+		 * integration noise floor (about 1e-10 scaled): accept that when it
+		 * is within 100 times the target. */
+		if ((status == GSL_ENOPROG || status == GSL_ENOPROGJ) && rmax < 1e-7)
+			status = GSL_SUCCESS;
+		if (status != GSL_SUCCESS) {
+			code = dl_err_set(e, DL_ENUM,
+			                  "orbit at Omega = %g rad/s: Newton did not converge (%s) after %d iterations, "
+			                  "scaled residual %.3g; near a resonance try a nearby speed",
+			                  Omega, gsl_strerror(status), iter, rmax);
+			goto out;
+		}
+	}
+	o->iterations = iter;
+	{	/* monodromy at the solution */
+		double y0[6], yT[6], ST[6 * 7];
+		int P = N + 1;
+		unpack(&s, sol->x, y0);
+		s.Tm = gsl_vector_get(sol->x, N - 1) * s.tscale;
+		if (period(&s, fp.T, y0, yT, ST) != 0) {
+			code = e ? e->code : DL_ENUM;
+			goto out;
+		}
+		for (int i = 0; i < N; i++) {
+			for (int j = 0; j < N; j++)
+				o->Phi[i * N + j] = ST[i * P + j];
+			o->dyT_dTm[i] = ST[i * P + N];
+		}
+	}
+	o->n = n;
+	o->ns = ns;
+	o->Omega = Omega;
+	o->T = fp.T;
+	o->Tm = gsl_vector_get(sol->x, N - 1) * s.tscale;
+	o->q = malloc(3 * (size_t)ns * n * sizeof *o->q);
+	if (!o->q) {
+		code = dl_err_set(e, DL_ENOMEM, "orbit: out of memory");
+		goto out;
+	}
+	o->qd = o->q + (size_t)ns * n;
+	o->qdd = o->qd + (size_t)ns * n;
+	{	/* sample the orbit at t_j = j T / ns (with the sensitivity columns
+		 * along: one right-hand side for both uses, cheap at n <= 3) */
+		double y0[6];
+		dl_integ_opts io = {DL_CVODE_ADAMS, 1e-12, 1e-15, 200000, 0, -1};
+		unpack(&s, sol->x, y0);
+		s.Tm = o->Tm;
+		double uf[6 + 6 * 7];
+		int P = N + 1;
+		memcpy(uf, y0, N * sizeof *uf);
+		memset(uf + N, 0, N * P * sizeof *uf);
+		dl_integ *it = dl_integ_alloc(N + N * P, rhs, &s, 0, uf, &io, e);
+		if (!it) {
+			code = e ? e->code : DL_ENUM;
+			goto out;
+		}
+		for (int j = 0; j < ns; j++) {
+			double t = o->T * j / ns, q[3], qd[3];
+			if (j > 0 && (code = dl_integ_to_exact(it, t, uf, e)) != DL_OK)
+				break;
+			u_to_q(&s, uf, q, qd);
+			memcpy(o->q + j * n, q, n * sizeof *q);
+			memcpy(o->qd + j * n, qd, n * sizeof *q);
+			dl_model_accel(&mm, 0, q, qd, o->Tm, o->qdd + j * n, NULL);
+		}
+		dl_integ_free(it);
+	}
+out:
+	if (sol)
+		gsl_multiroot_fdfsolver_free(sol);
+	if (x)
+		gsl_vector_free(x);
+	gsl_set_error_handler(old);
+	if (code != DL_OK)
+		dl_orbit_free(o);
+	return code;
+}
+
+void dl_orbit_free(dl_orbit *o)
+{
+	free(o->q);
+	o->q = o->qd = o->qdd = NULL;
+}
+
+void dl_orbit_ltv(const dl_model *m, const dl_orbit *o, int j, double *M, double *C, double *K, double *resid)
+{
+	dl_model mm = *m;
+	int n = o->n;
+	double r[3];
+	mm.p.delta0_rate = 0;
+	dl_model_residual(&mm, 0, o->q + j * n, o->qd + j * n, o->qdd + j * n, o->Tm, r, K, C, M);
+	if (resid) {
+		*resid = 0;
+		for (int i = 0; i < n; i++)
+			*resid = fmax(*resid, fabs(r[i]));
+	}
+}
+
+int dl_orbit_multipliers(const dl_orbit *o, double _Complex *mu, double *speed_mu, double *max_mu, dl_err *e)
+{
+	int N = 2 * o->n, phase = -1, code;
+	double A[36] = {0};
+	for (int i = 0; i < N; i++)  /* row-major -> column-major */
+		for (int j = 0; j < N; j++)
+			A[i + j * N] = o->Phi[i * N + j];
+	if ((code = dl_eig_general(N, A, mu, NULL, e)) != DL_OK)
+		return code;
+	for (int i = 0; i < N; i++)
+		if (phase < 0 || cabs(mu[i] - 1) < cabs(mu[phase] - 1))
+			phase = i;
+	*speed_mu = -HUGE_VAL;
+	*max_mu = 0;
+	for (int i = 0; i < N; i++) {
+		if (i == phase)
+			continue;
+		if (fabs(cimag(mu[i])) <= 1e-12 * cabs(mu[i]) && creal(mu[i]) > *speed_mu)
+			*speed_mu = creal(mu[i]);
+		*max_mu = fmax(*max_mu, cabs(mu[i]));
+	}
+	return DL_OK;
+}
+
+typedef struct {
+	const dl_model *m;
+	dl_err *e;
+	int failed;
+} peak_ctx;
+
+static double neg_torque(double W, void *user)
+{
+	peak_ctx *p = user;
+	dl_orbit o;
+	if (dl_orbit_find(p->m, W, 2, &o, p->e) != DL_OK) {
+		p->failed = 1;
+		return GSL_NAN;
+	}
+	dl_orbit_free(&o);
+	return -o.Tm;
+}
+
+int dl_orbit_peak_torque(const dl_model *m, double W_lo, double W_hi, int ngrid, double *Tpk, double *Wpk,
+                         dl_err *e)
+{
+	peak_ctx pc = {m, e, 0};
+	double best = -HUGE_VAL, Wb = W_lo, fb = 0, fl, fr;
+	int kb = 0, code = DL_OK;
+	gsl_error_handler_t *old;
+
+	if (ngrid < 3 || !(W_hi > W_lo) || !(W_lo > 0))
+		return dl_err_set(e, DL_EUSAGE, "orbit peak: want 0 < W_lo < W_hi and ngrid >= 3");
+	for (int k = 0; k < ngrid; k++) {
+		double W = W_lo + (W_hi - W_lo) * k / (ngrid - 1), f = neg_torque(W, &pc);
+		if (pc.failed)
+			return dl_err_prefix(e, "torque-speed peak search");
+		if (-f > best) {
+			best = -f;
+			kb = k;
+			Wb = W;
+			fb = f;
+		}
+	}
+	*Tpk = best;
+	*Wpk = Wb;
+	if (kb == 0 || kb == ngrid - 1)
+		return DL_OK;  /* the largest is at an end of the range */
+	{
+		double h = (W_hi - W_lo) / (ngrid - 1), a = Wb - h, b = Wb + h;
+		gsl_function F = {neg_torque, &pc};
+		gsl_min_fminimizer *s = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
+		int status, it = 0;
+		if (!s)
+			return dl_err_set(e, DL_ENOMEM, "orbit peak: out of memory");
+		old = gsl_set_error_handler_off();
+		fl = neg_torque(a, &pc);
+		fr = neg_torque(b, &pc);
+		if (pc.failed || gsl_min_fminimizer_set_with_values(s, &F, Wb, fb, a, fl, b, fr) != GSL_SUCCESS) {
+			code = pc.failed ? (e ? e->code : DL_ENUM)
+			                 : dl_err_set(e, DL_ENUM, "orbit peak: no bracket around %g rad/s", Wb);
+			goto done;
+		}
+		do {
+			it++;
+			status = gsl_min_fminimizer_iterate(s);
+			if (pc.failed) {
+				code = e ? e->code : DL_ENUM;
+				goto done;
+			}
+			if (status)
+				break;
+			status = gsl_min_test_interval(gsl_min_fminimizer_x_lower(s), gsl_min_fminimizer_x_upper(s), 0, 1e-6);
+		} while (status == GSL_CONTINUE && it < 100);
+		*Wpk = gsl_min_fminimizer_x_minimum(s);
+		*Tpk = -gsl_min_fminimizer_f_minimum(s);
+	done:
+		gsl_min_fminimizer_free(s);
+		gsl_set_error_handler(old);
+	}
+	return code;
+}
