@@ -193,6 +193,11 @@ static int df_only(const gsl_vector *x, void *par, gsl_matrix *J)
 
 int dl_orbit_find(const dl_model *m, double Omega, int ns, dl_orbit *o, dl_err *e)
 {
+	return dl_orbit_find_from(m, Omega, ns, NULL, o, e);
+}
+
+int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *guess, dl_orbit *o, dl_err *e)
+{
 	dl_model mm = *m;
 	shoot s;
 	fparams fp;
@@ -233,6 +238,18 @@ int dl_orbit_find(const dl_model *m, double Omega, int ns, dl_orbit *o, dl_err *
 	else
 		gsl_vector_set(x, 0, m->p.twist0 / s.scale[1]);
 	gsl_vector_set(x, N - 1, (m->p.Dg * Omega - m->p.TLc) / s.tscale);
+	if (guess && guess->q && guess->n == n) {
+		/* continuation: the neighbour's initial state, rates scaled by the
+		 * speed ratio, and its torque */
+		double k = Omega / guess->Omega;
+		for (int i = 1; i < n; i++) {
+			double q = guess->q[i] - (n == 3 && i == 1 ? m->p.delta0 : 0);
+			gsl_vector_set(x, i - 1, q / s.scale[i]);
+		}
+		for (int i = 0; i < n; i++)
+			gsl_vector_set(x, n - 1 + i, k * guess->qd[i] / s.scale[n + i]);
+		gsl_vector_set(x, N - 1, guess->Tm / s.tscale);
+	}
 	if ((status = gsl_multiroot_fdfsolver_set(sol, &F, x)) != GSL_SUCCESS) {
 		if (e && e->code == DL_OK)
 			dl_err_set(e, DL_ENUM, "orbit: first period failed: %s", gsl_strerror(status));
@@ -253,8 +270,8 @@ int dl_orbit_find(const dl_model *m, double Omega, int ns, dl_orbit *o, dl_err *
 		o->residual = rmax;
 		/* hybridsj may stop "without progress" once the residual is at the
 		 * integration noise floor (about 1e-10 scaled): accept that when it
-		 * is within 100 times the target. */
-		if ((status == GSL_ENOPROG || status == GSL_ENOPROGJ) && rmax < 1e-7)
+		 * is within 100 times the target; likewise at the iteration limit. */
+		if ((status == GSL_ENOPROG || status == GSL_ENOPROGJ || status == GSL_CONTINUE) && rmax < 1e-7)
 			status = GSL_SUCCESS;
 		if (status != GSL_SUCCESS) {
 			code = dl_err_set(e, DL_ENUM,

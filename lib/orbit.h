@@ -42,6 +42,9 @@ typedef struct dl_orbit {
  * the residual and iteration count in the message). */
 int dl_orbit_find(const dl_model *m, double Omega, int ns, dl_orbit *o, dl_err *e);
 void dl_orbit_free(dl_orbit *o);
+/* The same, starting Newton from a neighbouring orbit (continuation along
+ * a sweep in Omega); guess NULL or without samples: the steady spin. */
+int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *guess, dl_orbit *o, dl_err *e);
 
 /* Floquet multipliers of the orbit (eigenvalues of Phi, 2n of them), the
  * one closest to 1 (the phase of the rotation) removed from the

@@ -170,15 +170,17 @@ int main(int argc, char **argv)
 	dl_writer_comment(w, "speed_mu: Floquet multiplier of the speed mode (< 1: stable under torque drive); "
 	                     "max_abs_mu: largest of all but the phase multiplier 1");
 	dl_writer_columns(w, "Omega[rad/s] Tm_req[N*m] speed_mu[1] max_abs_mu[1] stable[1] iterations[1]");
+	dl_orbit prev = {0};
 	for (long i = 0; i < npts; i++) {
 		dl_orbit orb;
 		double complex mu[6];
 		double smu, mmu, row[6];
 		W[i] = o.from + i * o.step;
-		if ((code = dl_orbit_find(&m, W[i], 2, &orb, &e)) != DL_OK ||
+		if ((code = dl_orbit_find_from(&m, W[i], 2, &prev, &orb, &e)) != DL_OK ||
 		    (code = dl_orbit_multipliers(&orb, mu, &smu, &mmu, &e)) != DL_OK) {
 			dl_err_prefix(&e, "Omega = %g rad/s", W[i]);
 			dl_writer_comment(w, "FAILED: %s", e.msg);
+			dl_orbit_free(&prev);
 			goto out;
 		}
 		Treq[i] = orb.Tm;
@@ -189,8 +191,10 @@ int main(int argc, char **argv)
 		row[4] = mmu < 1 + 1e-9;
 		row[5] = orb.iterations;
 		dl_writer_row(w, row, 6);
-		dl_orbit_free(&orb);
+		dl_orbit_free(&prev);
+		prev = orb;
 	}
+	dl_orbit_free(&prev);
 	{
 		long ip = 0, ic = -1;
 		for (long i = 1; i < npts; i++)
