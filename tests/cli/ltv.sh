@@ -74,4 +74,29 @@ fi
 [ ! -e "$T_TMP/nofile" ] && [ -z "$(ls "$T_TMP" | grep nofile)" ]; t_ok $? "no -o file left behind on failure"
 "$B/floquet" --help >/dev/null; t_ok $? "--help exits 0"
 "$B/harmonic-balance" --version | grep -q "harmonic-balance"; t_ok $? "--version"
+# chapter 4 sweeps (scripts/ch4-sweep, mk/ch4.mk): a 3-point curve per method,
+# the reduced rows, the star overlay reader and the gnuplot scripts (smoke)
+for meth in floquet hill seed; do
+	(cd "$DL_TOP" && BIN="$B" NPTS=3 scripts/ch4-sweep "$T_TMP/ch4/curve/super-3dof-$meth.txt")
+	t_ok $? "ch4-sweep: 3-point curve, $meth"
+done
+f2=$(t_col "$T_TMP/ch4/curve/super-3dof-floquet.txt" f_2 | head -1)
+h2=$(t_col "$T_TMP/ch4/curve/super-3dof-hill.txt" f_2 | head -1)
+near "$f2" 127.2011113 1e-6 && near "$h2" "$f2" 1e-6; t_ok $? "delta0 = 0: torsional $f2 Hz, Hill $h2"
+d=$(t_col "$T_TMP/ch4/curve/super-3dof-floquet.txt" rigid_drift | tail -1)
+awk -v d="$d" 'BEGIN { exit !(d > 0.2 && d < 0.4) }'; t_ok $? "rigid-body drift at 45 deg reported ($d)"
+printf '# columns: delta0_deg f_lat_super_hz f_tor_super_hz f_tor_sub_hz f_lat_sub_hz f2c_super_hz\n15 33 110 72 145 110.01\n' >"$T_TMP/t33"
+[ "$("$DL_TOP/scripts/ch4-stars" "$T_TMP/t33" super | tr '\n' ' ')" = "15 33 15 110 " ]; t_ok $? "ch4-stars picks the case's f_ columns"
+[ -z "$("$DL_TOP/scripts/ch4-stars" "$T_TMP/none" sub)" ]; t_ok $? "ch4-stars: no table, no stars"
+if command -v gnuplot >/dev/null; then
+	c="$T_TMP/ch4/curve/super-3dof"
+	gnuplot -e "fl='$c-floquet.txt'; hill='$c-hill.txt'; seed='$c-seed.txt'; stars='$T_TMP/none'; m=2; out='$T_TMP/n.png'" \
+		"$DL_TOP/plots/natfreq.gp" 2>"$T_TMP/gp" && [ -s "$T_TMP/n.png" ]; t_ok $? "natfreq.gp draws"
+	awk '!/^#/ && NF { print 300, $0 }' "$c-floquet.txt" >"$T_TMP/map"; echo >>"$T_TMP/map"
+	awk '!/^#/ && NF { print 320, $0 }' "$c-floquet.txt" >>"$T_TMP/map"
+	gnuplot -e "in='$T_TMP/map'; out='$T_TMP/s.png'" "$DL_TOP/plots/stability.gp" 2>"$T_TMP/gp" && [ -s "$T_TMP/s.png" ]
+	t_ok $? "stability.gp draws"
+	gnuplot -e "fl='$c-floquet.txt'; out='$T_TMP/c.png'" "$DL_TOP/plots/campbell.gp" 2>"$T_TMP/gp" && [ -s "$T_TMP/c.png" ]
+	t_ok $? "campbell.gp draws"
+fi
 t_done
