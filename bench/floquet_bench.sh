@@ -1,7 +1,10 @@
 #!/bin/sh
 # floquet_bench.sh BIN: floquet (monodromy + eig) and harmonic-balance (Hill
 # pencil, dggev) against the SciPy/NumPy peer bench/floquet_peer.py on the
-# damped Mathieu equation a = 4.5, q = 1, c = 0.1; ratios printed.  Not a test.
+# damped Mathieu equation a = 4.5, q = 1, c = 0.1, then on the 3-DOF
+# driveline: a 200-point natural-frequency curve and a Campbell diagram
+# (wall time, shares), the driveline peer, and the pencil sizes and times
+# as H grows against a bare dggev (bench/dggev_bare).  Ratios printed.  Not a test.
 set -eu
 BIN=${1:-build/bin}
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,4 +30,59 @@ for H in 4 16 64; do
 	g=$(sed -n 's/^# time: build \([^ ]*\) s, dggev \([^ ]*\) s/\2/p' "$tmp/hb")
 	p=$(sed -n "s/^peer_pencil_H${H}_s //p" "$tmp/peer")
 	printf '%d %d %s %s %.4g %s %.1f\n' $H "$np" "$b" "$g" "$(echo "$t1 - $t0" | bc -l)" "$p" "$(echo "$p / $g" | bc -l)"
+done
+
+# ---- the driveline (3-DOF supercritical, Omega = 300 rad/s) ----
+# DGGEV: bench/dggev_bare (built by mk/ltv.mk) for the overhead around dggev.
+par="$top/datasets/params/supercritical.par"
+"$BIN/linearize" -p "$par" --omega 300 -o "$tmp/d.ltv"
+# A 200-point natural-frequency curve (delta0 = 0..45) and a Campbell
+# diagram (Omega = 20..600 step 10), per point linearize + tool processes,
+# as scripts/ch4-sweep runs them; the shares come from the tools' headers.
+curve() {  # curve floquet|hill
+	awk 'BEGIN { for (j = 0; j < 200; j++) printf "%.10g\n", 45 * j / 199 }' >"$tmp/ds"
+	t0=$(date +%s.%N)
+	while read -r d; do
+		"$BIN/linearize" -p "$par" --set "delta0_deg=$d" --omega 300 -o "$tmp/c.ltv"
+		if [ "$1" = floquet ]; then "$BIN/floquet" "$tmp/c.ltv"; else "$BIN/harmonic-balance" -H 8 "$tmp/c.ltv"; fi
+	done <"$tmp/ds" | grep '^# time:' >"$tmp/times"
+	t1=$(date +%s.%N)
+	awk -v wall="$(echo "$t1 - $t0" | bc -l)" -v what="$1" '
+	{ gsub(/,/, ""); a += $4; b += $(NF - 1) }
+	END { printf "curve %-8s 200 points  wall %.3g s  (%.3g s/point)  %s %.3g s (%.0f%%)  %s %.3g s (%.0f%%)  rest: processes, I/O\n",
+	      what, wall, wall / 200, what == "floquet" ? "integration" : "build", a, 100 * a / wall,
+	      what == "floquet" ? "eig+modes (LAPACK)" : "dggev", b, 100 * b / wall }' "$tmp/times"
+}
+curve floquet
+curve hill
+t0=$(date +%s.%N)
+for w in $(seq 20 10 600); do
+	ns=$(awk -v w="$w" 'BEGIN { n = 64; while (n < 2513 / w) n *= 2; print n }')
+	"$BIN/linearize" -p "$par" --omega "$w" -o "$tmp/c.ltv"
+	"$BIN/floquet" --mode-samples "$ns" "$tmp/c.ltv"
+done | grep '^# time:' >"$tmp/times"
+t1=$(date +%s.%N)
+awk -v wall="$(echo "$t1 - $t0" | bc -l)" '{ gsub(/,/, ""); a += $4; b += $(NF - 1) }
+	END { printf "campbell floquet 59 points  wall %.3g s  integration %.3g s (%.0f%%)  eig+modes %.3g s (%.0f%%)\n",
+	      wall, a, 100 * a / wall, b, 100 * b / wall }' "$tmp/times"
+
+# floquet on this system, in-library, against the peer's monodromy
+"$BIN/floquet" "$tmp/d.ltv" >"$tmp/dfl"
+integ=$(sed -n 's/^# time: integration \([^ ]*\) s.*/\1/p' "$tmp/dfl")
+t0=$(date +%s.%N); i=0; while [ $i -lt $reps ]; do "$BIN/floquet" "$tmp/d.ltv" >/dev/null; i=$((i + 1)); done; t1=$(date +%s.%N)
+ours=$(echo "($t1 - $t0) / $reps" | bc -l)
+/usr/bin/python3 "$top/bench/floquet_peer.py" 3 "$tmp/d.ltv" 2 4 8 16 >"$tmp/dpeer"
+peer=$(sed -n 's/^peer_drive_monodromy_s //p' "$tmp/dpeer")
+printf 'driveline floquet (process) %.4g s  in-library integration %s s  peer %s s  ratio (process) %.1f  ratio (library) %.1f  peer max|mu| %s, ours %s\n' \
+	"$ours" "$integ" "$peer" "$(echo "$peer / $ours" | bc -l)" "$(echo "$peer / $integ" | bc -l)" \
+	"$(sed -n 's/^peer_drive_max_abs_mu //p' "$tmp/dpeer")" "$(sed -n 's/^# max_abs_mu = //p' "$tmp/dfl")"
+echo "driveline Hill: H np bare_dggev_s eig_pencil_s hill_compute_s pencil/bare hill/bare peer_s ratio(peer/hill)"
+for H in 2 4 8 16; do
+	r=$("${DGGEV:-build/bench/dggev_bare}" "$tmp/d.ltv" $H 5)
+	p=$(sed -n "s/^peer_drive_pencil_H${H}_s //p" "$tmp/dpeer")
+	echo "$H $r $p" | awk '{ printf "%d %s %s %s %s %s %s %s %.1f\n", $1, $2, $3, $4, $5, $6, $7, $8, $8 / $5 }'
+done
+for H in 32; do
+	r=$("${DGGEV:-build/bench/dggev_bare}" "$tmp/d.ltv" $H 2)
+	echo "$H $r (no peer)"
 done

@@ -1,6 +1,10 @@
 # mk/ltv.mk: the periodic linear model, Floquet and harmonic balance
-# (issue 4).  make bench-ltv runs bench/floquet_bench.sh (not a test).
+# (issue 4).  make bench-ltv runs bench/floquet_bench.sh (not a test) with
+# bench/dggev_bare, the bare-LAPACK peer of lib/eig.c.
 bench: bench-ltv
-bench-ltv: all
-	bench/floquet_bench.sh $(BUILD)/bin
+$(BUILD)/bench/dggev_bare: bench/dggev_bare.c $(LIBDL)
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS_ALL) $(CFLAGS_ALL) $< $(LIBDL) $(LDLIBS_ALL) -o $@
+bench-ltv: all $(BUILD)/bench/dggev_bare
+	DGGEV=$(BUILD)/bench/dggev_bare bench/floquet_bench.sh $(BUILD)/bin | tee out/bench-ltv.txt
 .PHONY: bench-ltv
