@@ -20,13 +20,15 @@ echo "#    peer: the integration alone.  Agreement: max relative difference of d
 t0=$(now); "$BIN/simulate" --set delta0_deg=15 --t-end 10 -o "$tmp/ours.txt"; t1=$(now)
 ours=$(el "$t0" "$t1")
 grep -v '^#' "$tmp/ours.txt" | awk 'NR > 1 && ($1 == int($1)) { print $9 }' > "$tmp/ours.speed"
-printf '%-8s %10s %10s %12s %10s\n' peer peer_s ours_s ratio max_rel_diff
-for m in LSODA DOP853 RK45; do
-	"$PY" "$here/sim_peer.py" $m 1e-9 1e-13 10 15 > "$tmp/peer"
+echo "#    LSODA at rtol 1e-9 is less accurate than the rest (1e-8); at rtol 1e-11 it matches them."
+printf '%-8s %8s %10s %10s %12s %10s\n' peer rtol peer_s ours_s ratio max_rel_diff
+for mt in LSODA:1e-9:1e-13 LSODA:1e-11:1e-15 DOP853:1e-9:1e-13 RK45:1e-9:1e-13; do
+	m=${mt%%:*} r=${mt#*:} a=${r#*:} r=${r%%:*}
+	"$PY" "$here/sim_peer.py" $m $r $a 10 15 > "$tmp/peer"
 	pw=$(head -n 1 "$tmp/peer" | cut -d' ' -f1)
 	tail -n +2 "$tmp/peer" > "$tmp/peer.speed"
 	d=$(paste "$tmp/ours.speed" "$tmp/peer.speed" | awk '{ r = ($1 - $2) / $2; if (r < 0) r = -r; if (r > m) m = r } END { printf "%.2g", m }')
-	printf '%-8s %10.3f %10.3f %11.1fx %10s\n' $m "$pw" "$ours" "$(echo "$pw / $ours" | bc -l)" "$d"
+	printf '%-8s %8s %10.3f %10.3f %11.1fx %10s\n' $m $r "$pw" "$ours" "$(echo "$pw / $ours" | bc -l)" "$d"
 done
 
 echo
