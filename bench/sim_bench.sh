@@ -54,11 +54,19 @@ done
 
 echo
 echo "# 3. 200 s 3-DOF spin-up at rtol 1e-8 (atol 1e-12) against its RHS floor"
-ns=$("$FLOOR" 3dof 3000000 2>/dev/null)
-t0=$(now); "$BIN/simulate" --set delta0_deg=15 --t-end 200 --rtol 1e-8 --atol 1e-12 --rate 1 --stats > /dev/null 2> "$tmp/st"; t1=$(now)
-w1=$(el "$t0" "$t1")
-t0=$(now); "$BIN/simulate" --set delta0_deg=15 --t-end 200 --rtol 1e-8 --atol 1e-12 -o "$tmp/big.txt"; t1=$(now)
-wk=$(el "$t0" "$t1")
+echo "#    (each timing the best of 3 runs: the machine is shared)"
+best() {  # best CMD...: smallest wall time of 3 runs, seconds
+	b=
+	for _ in 1 2 3; do
+		t0=$(now); "$@"; t1=$(now)
+		d=$(el "$t0" "$t1")
+		if [ -z "$b" ] || [ "$(echo "$d < $b" | bc -l)" -eq 1 ]; then b=$d; fi
+	done
+	echo "$b"
+}
+ns=$(for _ in 1 2 3; do "$FLOOR" 3dof 3000000 2>/dev/null; done | sort -n | head -n 1)
+w1=$(best sh -c "'$BIN/simulate' --set delta0_deg=15 --t-end 200 --rtol 1e-8 --atol 1e-12 --rate 1 --stats > /dev/null 2> '$tmp/st'")
+wk=$(best "$BIN/simulate" --set delta0_deg=15 --t-end 200 --rtol 1e-8 --atol 1e-12 -o "$tmp/big.txt")
 ev=$(sed -n 's/.* \([0-9]*\) rhs evaluations.*/\1/p' "$tmp/st")
 st=$(sed -n 's/.*: \([0-9]*\) steps.*/\1/p' "$tmp/st")
 floor=$(echo "$ev * $ns / 1000000000" | bc -l)

@@ -48,8 +48,8 @@ t_run "integrator failure: exit 3" 3 "failed at t = " \
 	"$C" --method bisect $FAST --t-end 5 --max-steps 3
 
 # command line: exit 2
-t_run "--method is required" 2 "--method slope|bisect is required" "$C"
-t_run "bad --method" 2 "--method rk4: use slope or bisect" "$C" --method rk4
+t_run "--method is required" 2 "--method slope|bisect|orbit is required" "$C"
+t_run "bad --method" 2 "--method rk4: use slope, bisect or orbit" "$C" --method rk4
 t_run "bad --integrator" 2 "--integrator rk4" "$C" --method bisect --integrator rk4
 t_run "bad --dg-multiples" 2 "--dg-multiples '1,x'" "$C" --method bisect --dg-multiples 1,x
 t_run "non-positive Dg multiple" 2 "-1 is not positive" "$C" --method bisect --dg-multiples 1,-1
@@ -89,8 +89,8 @@ if command -v parallel >/dev/null 2>&1; then
 	t_run "sweep: a bad job name" 2 "want SET-dgK-METHOD.txt" "$DL_TOP/scripts/sweep" --run-case "$T_TMP/x.txt"
 	printf ':\n' >"$T_TMP/hosts"
 	BIN="$DL_BIN" "$DL_TOP/scripts/sweep" --dry-run --sshloginfile "$T_TMP/hosts" >"$T_TMP/out"
-	[ "$(wc -l <"$T_TMP/out")" -eq 12 ]
-	t_ok $? "sweep --dry-run: the 12 jobs of Table 3.2"
+	[ "$(wc -l <"$T_TMP/out")" -eq 18 ]
+	t_ok $? "sweep --dry-run: the 18 jobs of Table 3.2 (2 sets x 3 Dg x 3 methods)"
 else
 	echo "# skip: GNU parallel not installed, sweep not tested"
 fi
