@@ -21,6 +21,15 @@ typedef struct dl_setup {
 int dl_setup_add_pfile(dl_setup *s, const char *path, dl_err *e);
 int dl_setup_add_set(dl_setup *s, const char *kv, dl_err *e);
 
+/* getopt_long entries for --model, -p/--params, -s/--set, with the
+ * option code DL_OPT_MODEL for --model (tools number their own from 256). */
+#define DL_OPT_MODEL 0x4d4f
+#define DL_SETUP_LONGOPTS {"model", 1, 0, DL_OPT_MODEL}, {"params", 1, 0, 'p'}, {"set", 1, 0, 's'}
+/* Handle getopt's c when it is one of those three: record it in s, on a
+ * problem print "prog: message" and count it in *bad; returns 1 when c was
+ * one of them (the caller then goes to the next option), 0 otherwise. */
+int dl_setup_option(dl_setup *s, int c, const char *arg, const char *prog, int *bad);
+
 /* Load files, then overrides, into p (initialised here; free with
  * dl_params_free) and build m.  Errors name file:line:key or --set. */
 int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e);

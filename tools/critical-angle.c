@@ -129,7 +129,7 @@ static void usage(FILE *f)
 	        prog);
 }
 
-enum { O_MODEL = 256, O_METHOD, O_DG, O_CASE, O_TORQUE, O_ACCEL, O_NOCOMP, O_TINIT, O_SINIT, O_TEND, O_RATE,
+enum { O_FIRST = 256, O_METHOD, O_DG, O_CASE, O_TORQUE, O_ACCEL, O_NOCOMP, O_TINIT, O_SINIT, O_TEND, O_RATE,
        O_RTOL, O_ATOL, O_INTEG, O_MAXSTEPS, O_OMEGAR, O_MARGIN, O_WINDOW, O_SWIN, O_SACC, O_LO, O_HI, O_TOL,
        O_DRIFT, O_BLOCK, O_AFTER, O_DIGITS, O_PROGRESS, O_VERSION };
 
@@ -153,7 +153,7 @@ static void pos_opt(const char *name, const char *arg, double *v, int strict, in
 static int parse(int argc, char **argv, options *o)
 {
 	static const struct option lo[] = {
-		{"model", 1, 0, O_MODEL}, {"params", 1, 0, 'p'}, {"set", 1, 0, 's'}, {"method", 1, 0, O_METHOD},
+		DL_SETUP_LONGOPTS, {"method", 1, 0, O_METHOD},
 		{"dg-multiples", 1, 0, O_DG}, {"case", 1, 0, O_CASE}, {"torque", 1, 0, O_TORQUE},
 		{"accel", 1, 0, O_ACCEL}, {"no-compensation", 0, 0, O_NOCOMP}, {"twist-init-deg", 1, 0, O_TINIT},
 		{"speed-init", 1, 0, O_SINIT}, {"t-end", 1, 0, O_TEND}, {"rate", 1, 0, O_RATE},
@@ -165,7 +165,6 @@ static int parse(int argc, char **argv, options *o)
 		{"output", 1, 0, 'o'}, {"help", 0, 0, 'h'}, {"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
 	int c, bad = 0;
 	double v;
-	dl_err e;
 	long l;
 
 	memset(o, 0, sizeof *o);
@@ -191,16 +190,9 @@ static int parse(int argc, char **argv, options *o)
 	o->block = 1;
 	o->after = 20;
 	while ((c = getopt_long(argc, argv, "p:s:o:h", lo, NULL)) != -1) {
+		if (dl_setup_option(&o->setup, c, optarg, prog, &bad))
+			continue;
 		switch (c) {
-		case O_MODEL: o->setup.model = optarg; break;
-		case 'p':
-			if (dl_setup_add_pfile(&o->setup, optarg, &e))
-				fprintf(stderr, "%s: %s\n", prog, e.msg), bad++;
-			break;
-		case 's':
-			if (dl_setup_add_set(&o->setup, optarg, &e))
-				fprintf(stderr, "%s: %s\n", prog, e.msg), bad++;
-			break;
 		case O_METHOD:
 			if (!strcmp(optarg, "slope"))
 				o->method = M_SLOPE;

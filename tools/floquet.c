@@ -253,12 +253,7 @@ int main(int argc, char **argv)
 		dl_writer_row(w, row, 8);
 	}
 out:
-	if (w) {
-		dl_err ce = {0};
-		int cc = dl_writer_close(w, code == DL_OK, &ce);
-		if (code == DL_OK && cc != DL_OK)
-			code = cc, e = ce;
-	}
+	code = dl_writer_finish(w, code, &e);
 	if (code != DL_OK)
 		dl_err_print(prog, &e);
 	dl_floquet_free(&F);

@@ -157,12 +157,7 @@ int main(int argc, char **argv)
 	dl_writer_meta_double(w, "recon_rel_max", relmax);
 	code = dl_ltv_write(w, &L, "fourier", &e);
 out:
-	if (w) {
-		dl_err ce = {0};
-		int cc = dl_writer_close(w, code == DL_OK, &ce);
-		if (code == DL_OK && cc != DL_OK)
-			code = cc, e = ce;
-	}
+	code = dl_writer_finish(w, code, &e);
 	if (code != DL_OK)
 		dl_err_print(prog, &e);
 	dl_ltv_free(&L);

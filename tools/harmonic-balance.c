@@ -243,12 +243,7 @@ int main(int argc, char **argv)
 	if (code != DL_OK)
 		dl_err_prefix(&e, "%s", dl_reader_name(L.hdr));
 out:
-	if (w) {
-		dl_err ce = {0};
-		int cc = dl_writer_close(w, code == DL_OK, &ce);
-		if (code == DL_OK && cc != DL_OK)
-			code = cc, e = ce;
-	}
+	code = dl_writer_finish(w, code, &e);
 	if (code != DL_OK)
 		dl_err_print(prog, &e);
 	dl_ltv_free(&L);

@@ -77,36 +77,27 @@ static void usage(FILE *f)
 	        prog, prog);
 }
 
-enum { O_MODEL = 256, O_OMEGA, O_TORQUE, O_SAMPLES, O_DIGITS, O_VERSION, O_ABOUT };
+enum { O_FIRST = 256, O_OMEGA, O_TORQUE, O_SAMPLES, O_DIGITS, O_VERSION, O_ABOUT };
 
 static int parse(int argc, char **argv, options *o)
 {
 	static const struct option lo[] = {
-		{"model", required_argument, 0, O_MODEL},     {"params", required_argument, 0, 'p'},
-		{"set", required_argument, 0, 's'},           {"omega", required_argument, 0, O_OMEGA},
+		DL_SETUP_LONGOPTS,                            {"omega", required_argument, 0, O_OMEGA},
 		{"torque", required_argument, 0, O_TORQUE},   {"samples", required_argument, 0, O_SAMPLES},
 		{"digits", required_argument, 0, O_DIGITS},   {"output", required_argument, 0, 'o'},
 		{"help", no_argument, 0, 'h'},                {"version", no_argument, 0, O_VERSION},
 		{"about", required_argument, 0, O_ABOUT},     {0, 0, 0, 0}};
 	int c, bad = 0;
 	long l;
-	dl_err e = {0};
 
 	memset(o, 0, sizeof *o);
 	o->samples = 64;
 	o->digits = 17;
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, ":p:s:o:h", lo, NULL)) != -1) {
+		if (dl_setup_option(&o->setup, c, optarg, prog, &bad))
+			continue;
 		switch (c) {
-		case O_MODEL: o->setup.model = optarg; break;
-		case 'p':
-			if (dl_setup_add_pfile(&o->setup, optarg, &e) != DL_OK)
-				fprintf(stderr, "%s: %s\n", prog, e.msg), bad = 1;
-			break;
-		case 's':
-			if (dl_setup_add_set(&o->setup, optarg, &e) != DL_OK)
-				fprintf(stderr, "%s: %s\n", prog, e.msg), bad = 1;
-			break;
 		case O_OMEGA:
 			if (dl_parse_double(optarg, &o->omega) != 0 || !(o->omega > 0))
 				fprintf(stderr, "%s: --omega %s: want a positive speed in rad/s\n", prog, optarg), bad = 1;
@@ -298,12 +289,7 @@ int main(int argc, char **argv)
 	if (code == DL_OK)
 		code = dl_ltv_write(w, &L, "samples", &e);
 out:
-	if (w) {
-		dl_err ce = {0};
-		int cc = dl_writer_close(w, code == DL_OK, &ce);
-		if (code == DL_OK && cc != DL_OK)
-			code = cc, e = ce;
-	}
+	code = dl_writer_finish(w, code, &e);
 	if (code != DL_OK)
 		dl_err_print(prog, &e);
 	dl_ltv_free(&L);

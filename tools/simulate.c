@@ -74,7 +74,7 @@ static void usage(FILE *f)
 	        prog);
 }
 
-enum { O_MODEL = 256, O_TORQUE, O_ACCEL, O_NOCOMP, O_DINIT, O_TINIT, O_SINIT, O_TEND, O_RATE, O_RTOL, O_ATOL,
+enum { O_FIRST = 256, O_TORQUE, O_ACCEL, O_NOCOMP, O_DINIT, O_TINIT, O_SINIT, O_TEND, O_RATE, O_RTOL, O_ATOL,
        O_METHOD, O_MAXSTEPS, O_DIGITS, O_STATS, O_PROGRESS, O_VERSION };
 
 static int num_opt(const char *name, const char *arg, double *v, int *bad)
@@ -90,7 +90,7 @@ static int num_opt(const char *name, const char *arg, double *v, int *bad)
 static int parse(int argc, char **argv, options *o)
 {
 	static const struct option lo[] = {
-		{"model", 1, 0, O_MODEL}, {"params", 1, 0, 'p'}, {"set", 1, 0, 's'}, {"torque", 1, 0, O_TORQUE},
+		DL_SETUP_LONGOPTS, {"torque", 1, 0, O_TORQUE},
 		{"accel", 1, 0, O_ACCEL}, {"no-compensation", 0, 0, O_NOCOMP}, {"delta-init-deg", 1, 0, O_DINIT},
 		{"twist-init-deg", 1, 0, O_TINIT}, {"speed-init", 1, 0, O_SINIT}, {"t-end", 1, 0, O_TEND},
 		{"rate", 1, 0, O_RATE}, {"rtol", 1, 0, O_RTOL}, {"atol", 1, 0, O_ATOL}, {"method", 1, 0, O_METHOD},
@@ -99,7 +99,6 @@ static int parse(int argc, char **argv, options *o)
 		{"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
 	int c, bad = 0;
 	double v;
-	dl_err e;
 	long l;
 
 	memset(o, 0, sizeof *o);
@@ -116,16 +115,9 @@ static int parse(int argc, char **argv, options *o)
 	o->sim.progress = isatty(2);
 	o->sim.prog = prog;
 	while ((c = getopt_long(argc, argv, "p:s:o:h", lo, NULL)) != -1) {
+		if (dl_setup_option(&o->setup, c, optarg, prog, &bad))
+			continue;
 		switch (c) {
-		case O_MODEL: o->setup.model = optarg; break;
-		case 'p':
-			if (dl_setup_add_pfile(&o->setup, optarg, &e))
-				fprintf(stderr, "%s: %s\n", prog, e.msg), bad++;
-			break;
-		case 's':
-			if (dl_setup_add_set(&o->setup, optarg, &e))
-				fprintf(stderr, "%s: %s\n", prog, e.msg), bad++;
-			break;
 		case O_TORQUE:
 			if (num_opt("torque", optarg, &o->torque, &bad) == 0)
 				o->have_torque = 1;

@@ -68,18 +68,17 @@ static void usage(FILE *f)
 	        prog);
 }
 
-enum { O_MODEL = 256, O_FROM, O_TO, O_STEP, O_TORQUE, O_NOCOMP, O_DIGITS, O_VERSION };
+enum { O_FIRST = 256, O_FROM, O_TO, O_STEP, O_TORQUE, O_NOCOMP, O_DIGITS, O_VERSION };
 
 static int parse(int argc, char **argv, options *o)
 {
 	static const struct option lo[] = {
-		{"model", 1, 0, O_MODEL}, {"params", 1, 0, 'p'}, {"set", 1, 0, 's'}, {"from", 1, 0, O_FROM},
+		DL_SETUP_LONGOPTS, {"from", 1, 0, O_FROM},
 		{"to", 1, 0, O_TO}, {"step", 1, 0, O_STEP}, {"torque", 1, 0, O_TORQUE},
 		{"no-compensation", 0, 0, O_NOCOMP}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
 		{"help", 0, 0, 'h'}, {"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
 	int c, bad = 0;
 	long l;
-	dl_err e;
 	double *dst;
 	const char *name;
 
@@ -92,16 +91,9 @@ static int parse(int argc, char **argv, options *o)
 	o->digits = 17;
 	while ((c = getopt_long(argc, argv, "p:s:o:h", lo, NULL)) != -1) {
 		dst = NULL;
+		if (dl_setup_option(&o->setup, c, optarg, prog, &bad))
+			continue;
 		switch (c) {
-		case O_MODEL: o->setup.model = optarg; break;
-		case 'p':
-			if (dl_setup_add_pfile(&o->setup, optarg, &e))
-				fprintf(stderr, "%s: %s\n", prog, e.msg), bad++;
-			break;
-		case 's':
-			if (dl_setup_add_set(&o->setup, optarg, &e))
-				fprintf(stderr, "%s: %s\n", prog, e.msg), bad++;
-			break;
 		case O_FROM: dst = &o->from, name = "from"; break;
 		case O_TO: dst = &o->to, name = "to"; break;
 		case O_STEP: dst = &o->step, name = "step"; break;
