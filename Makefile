@@ -10,6 +10,10 @@
 include config.mk
 
 .DELETE_ON_ERROR:
+# keep the objects of the tool and test pattern chains: deleting them as
+# intermediates would relink every tool on the next make and so put every
+# experiment that depends on a tool out of date
+.SECONDARY:
 .SUFFIXES:
 
 BUILD ?= build
