@@ -37,7 +37,7 @@
 
 #include "ltv.h"
 #include "model.h"
-#include "orbit.h"
+#include "drive_ltv.h"
 #include "num.h"
 #include "params.h"
 #include "setup.h"
@@ -188,68 +188,27 @@ out:
 
 /* ---- driveline ---- */
 
-typedef struct {
-	const dl_model *m;
-	double Omega, Tm;
-	const dl_orbit *orbit;   /* NULL: about the steady spin */
-	double worst_resid;
-} drive;
-
-static void drive_fn(double t, double *M, double *C, double *K, double *f, void *user)
-{
-	drive *d = user;
-	if (d->orbit) {
-		/* sample_fn calls at t_j = j T / ns, the orbit's own samples */
-		int j = (int)lround(t / d->orbit->T * d->orbit->ns) % d->orbit->ns;
-		double r;
-		dl_orbit_ltv(d->m, d->orbit, j, M, C, K, &r);
-		d->worst_resid = fmax(d->worst_resid, r);
-		for (int i = 0; i < d->orbit->n; i++)
-			f[i] = 0;  /* the orbit is a solution: no forcing */
-		return;
-	}
-	dl_model_ltv(d->m, d->Omega, d->Tm, t, M, C, K, f);
-}
-
 static int driveline(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
 {
 	dl_params p;
 	dl_model m;
-	drive d;
-	dl_orbit orbit = {0};
+	dl_drive_ltv_info d;
 	int code;
 
 	if ((code = dl_setup_model(&o->setup, &p, &m, e)) != DL_OK)
 		return code;
-	d.m = &m;
-	d.Omega = o->omega;
-	d.Tm = o->have_torque ? o->torque : m.p.Dg * o->omega - m.p.TLc;
-	d.orbit = NULL;
-	d.worst_resid = 0;
-	if (o->orbit) {
-		if (o->have_torque) {
-			code = dl_err_set(e, DL_EUSAGE, "--about orbit finds its own torque: drop --torque");
-			goto out;
-		}
-		if ((code = dl_orbit_find(&m, o->omega, (int)o->samples, &orbit, e)) != DL_OK)
-			goto out;
-		d.orbit = &orbit;
-		d.Tm = orbit.Tm;
-	}
-	if ((code = dl_ltv_init(L, m.def->ndof, 2 * o->omega, e)) != DL_OK ||
-	    (code = dl_ltv_alloc_samples(L, (int)o->samples, e)) != DL_OK)
+	if ((code = dl_drive_ltv(&m, o->omega, o->have_torque ? o->torque : NAN, o->orbit, (int)o->samples, L, &d, e)) !=
+	    DL_OK)
 		goto out;
-	dl_ltv_set_units(L, "kg.m^2", "N.m.s/rad", "N.m/rad", "N.m");
-	dl_ltv_sample_fn(L, drive_fn, &d);
 	dl_setup_write_header(w, &p, &m);
 	dl_writer_meta_double(w, "Omega", o->omega);
 	dl_writer_meta_double(w, "torque", d.Tm);
 	dl_writer_meta(w, "about", "%s", o->orbit ? "orbit" : "steady");
 	if (o->orbit) {
 		dl_writer_meta(w, "torque_from", "the periodic orbit at mean speed Omega (shooting)");
-		dl_writer_meta(w, "orbit_iterations", "%d", orbit.iterations);
-		dl_writer_meta_double(w, "orbit_scaled_residual", orbit.residual);
-		dl_writer_meta_double(w, "orbit_max_equation_residual", d.worst_resid);
+		dl_writer_meta(w, "orbit_iterations", "%d", d.orbit_iterations);
+		dl_writer_meta_double(w, "orbit_scaled_residual", d.orbit_residual);
+		dl_writer_meta_double(w, "orbit_max_equation_residual", d.max_eq_residual);
 	} else
 		dl_writer_meta(w, "torque_from", "%s", o->have_torque ? "--torque" : "Dg*Omega - T_Lc (mean load)");
 	{
@@ -260,7 +219,6 @@ static int driveline(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
 	}
 	dl_writer_meta(w, "fixed_multipliers", "1");   /* rigid-body rotation of the free input shaft */
 out:
-	dl_orbit_free(&orbit);
 	dl_params_free(&p);
 	return code;
 }
