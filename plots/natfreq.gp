@@ -19,7 +19,9 @@ w = 2 * m + 3    # columns of one file: x, m f, m re_lambda, max_abs_mu, rigid_d
 join(a, b) = sprintf("< awk '!/^#/ && NF { if (FNR == NR) r[++i] = $0; else print r[++j], $0 }' '%s' '%s'", a, b)
 set multiplot layout 2,1 title ttl
 set grid
-set key right center box opaque
+# left, between the lateral and torsional curves: the critical-frequency
+# stars fall from about 110 Hz at 15 deg to 70 Hz at 40 deg on the right
+set key at graph 0.02, graph 0.52 left top box opaque font ",8"
 set lmargin 12
 set rmargin 4
 set xrange [0:45]
