@@ -10,10 +10,6 @@
 include config.mk
 
 .DELETE_ON_ERROR:
-# keep the objects of the tool and test pattern chains: deleting them as
-# intermediates would relink every tool on the next make and so put every
-# experiment that depends on a tool out of date
-.SECONDARY:
 .SUFFIXES:
 
 BUILD ?= build
@@ -25,6 +21,11 @@ TOOLS     := $(TOOL_SRC:tools/%.c=$(BUILD)/bin/%)
 TESTS     := $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/%)
 LIBDL     := $(BUILD)/libdl.a
 DEPS      := $(LIB_OBJ:.o=.d) $(TOOL_SRC:tools/%.c=$(BUILD)/tools/%.d) $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/unit/%.d)
+
+# keep the objects of the tool and test pattern chains: deleting them as
+# intermediates would relink every tool on the next make and so put every
+# experiment that depends on a tool out of date
+.PRECIOUS: $(BUILD)/tools/%.o $(BUILD)/tests/unit/%.o
 
 all: $(TOOLS)
 tests: $(TESTS)
