@@ -54,6 +54,7 @@
 #include <unistd.h>
 
 #include "critical.h"
+#include "cli.h"
 #include "num.h"
 #include "orbit.h"
 #include "setup.h"
@@ -135,12 +136,7 @@ enum { O_FIRST = 256, O_METHOD, O_DG, O_CASE, O_TORQUE, O_ACCEL, O_NOCOMP, O_TIN
 
 static int num_opt(const char *name, const char *arg, double *v, int *bad)
 {
-	if (dl_parse_double(arg, v) != 0) {
-		fprintf(stderr, "%s: --%s '%s': not a finite number\n", prog, name, arg);
-		(*bad)++;
-		return -1;
-	}
-	return 0;
+	return dl_cli_double(prog, name, arg, v, bad);
 }
 
 /* num_opt, then v > 0 (strict) or v >= 0 */
@@ -272,12 +268,7 @@ static int parse(int argc, char **argv, options *o)
 			break;
 		case O_BLOCK: pos_opt("block", optarg, &o->block, 1, &bad); break;
 		case O_AFTER: pos_opt("after", optarg, &o->after, 1, &bad); break;
-		case O_DIGITS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
-				fprintf(stderr, "%s: --digits %s: must be 1..17\n", prog, optarg), bad++;
-			else
-				o->digits = (int)l;
-			break;
+		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case O_PROGRESS: o->progress = 1; break;
 		case 'o': o->out = optarg; break;
 		case 'h': usage(stdout); exit(0);

@@ -29,6 +29,7 @@
 #include <string.h>
 
 #include "ltv.h"
+#include "cli.h"
 #include "num.h"
 #include "stream.h"
 
@@ -82,12 +83,7 @@ static int parse(int argc, char **argv, options *o)
 				o->order = l;
 			break;
 		case 'v': o->verbose = 1; break;
-		case O_DIGITS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
-				fprintf(stderr, "%s: --digits %s: want 1..17\n", prog, optarg), bad = 1;
-			else
-				o->digits = (int)l;
-			break;
+		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case 'o': o->out = optarg; break;
 		case 'h': usage(stdout); exit(0);
 		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);

@@ -39,6 +39,7 @@
 
 #include "hill.h"
 #include "ltv.h"
+#include "cli.h"
 #include "num.h"
 #include "stream.h"
 
@@ -102,12 +103,7 @@ static int parse(int argc, char **argv, options *o)
 			else
 				o->compare = l + 1;   /* + 1: 0 means off */
 			break;
-		case O_DIGITS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
-				fprintf(stderr, "%s: --digits %s: want 1..17\n", prog, optarg), bad = 1;
-			else
-				o->digits = (int)l;
-			break;
+		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case 'o': o->out = optarg; break;
 		case 'h': usage(stdout); exit(0);
 		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);

@@ -38,6 +38,7 @@
 #include "ltv.h"
 #include "model.h"
 #include "drive_ltv.h"
+#include "cli.h"
 #include "num.h"
 #include "params.h"
 #include "setup.h"
@@ -114,12 +115,7 @@ static int parse(int argc, char **argv, options *o)
 			else
 				o->samples = l;
 			break;
-		case O_DIGITS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
-				fprintf(stderr, "%s: --digits %s: want 1..17\n", prog, optarg), bad = 1;
-			else
-				o->digits = (int)l;
-			break;
+		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case O_ABOUT:
 			if (strcmp(optarg, "steady") == 0)
 				o->orbit = 0;

@@ -40,6 +40,7 @@
 #include "drive_ltv.h"
 #include "floquet.h"
 #include "hill.h"
+#include "cli.h"
 #include "num.h"
 #include "setup.h"
 #include "stream.h"
@@ -183,12 +184,7 @@ static int parse(int argc, char **argv, options *o)
 			if (dl_parse_double(optarg, &o->fo.rtol) != 0 || !(o->fo.rtol >= 1e-15 && o->fo.rtol < 1e-3))
 				fprintf(stderr, "%s: --rtol %s: want 1e-15 .. 1e-3\n", prog, optarg), bad++;
 			break;
-		case O_DIGITS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
-				fprintf(stderr, "%s: --digits %s: want 1..17\n", prog, optarg), bad++;
-			else
-				o->digits = (int)l;
-			break;
+		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case O_PROGRESS: o->progress = 1; break;
 		case 'o': o->out = optarg; break;
 		case 'h': usage(stdout); exit(0);

@@ -31,6 +31,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "cli.h"
 #include "num.h"
 #include "setup.h"
 #include "sim.h"
@@ -79,12 +80,7 @@ enum { O_FIRST = 256, O_TORQUE, O_ACCEL, O_NOCOMP, O_DINIT, O_TINIT, O_SINIT, O_
 
 static int num_opt(const char *name, const char *arg, double *v, int *bad)
 {
-	if (dl_parse_double(arg, v) != 0) {
-		fprintf(stderr, "%s: --%s '%s': not a finite number\n", prog, name, arg);
-		(*bad)++;
-		return -1;
-	}
-	return 0;
+	return dl_cli_double(prog, name, arg, v, bad);
 }
 
 static int parse(int argc, char **argv, options *o)
@@ -166,12 +162,7 @@ static int parse(int argc, char **argv, options *o)
 			else
 				o->sim.integ.max_steps = l;
 			break;
-		case O_DIGITS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
-				fprintf(stderr, "%s: --digits %s: must be 1..17\n", prog, optarg), bad++;
-			else
-				o->digits = (int)l;
-			break;
+		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case O_STATS: o->stats = 1; break;
 		case O_PROGRESS: o->sim.progress = 1; break;
 		case 'o': o->out = optarg; break;

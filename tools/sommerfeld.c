@@ -35,6 +35,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli.h"
 #include "num.h"
 #include "orbit.h"
 #include "setup.h"
@@ -78,7 +79,6 @@ static int parse(int argc, char **argv, options *o)
 		{"no-compensation", 0, 0, O_NOCOMP}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
 		{"help", 0, 0, 'h'}, {"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
 	int c, bad = 0;
-	long l;
 	double *dst;
 	const char *name;
 
@@ -99,12 +99,7 @@ static int parse(int argc, char **argv, options *o)
 		case O_STEP: dst = &o->step, name = "step"; break;
 		case O_TORQUE: dst = &o->torque, name = "torque"; break;
 		case O_NOCOMP: o->compensate = 0; break;
-		case O_DIGITS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 17)
-				fprintf(stderr, "%s: --digits %s: must be 1..17\n", prog, optarg), bad++;
-			else
-				o->digits = (int)l;
-			break;
+		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case 'o': o->out = optarg; break;
 		case 'h': usage(stdout); exit(0);
 		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
