@@ -290,3 +290,14 @@ int dl_format_double(char *buf, double x, int digits)
 		return format_shortest(buf, x);
 	return snprintf(buf, 32, "%.*g", digits, x);
 }
+
+char *dl_trim(char *s)
+{
+	char *e;
+	while (*s == ' ' || *s == '\t')
+		s++;
+	e = s + strlen(s);
+	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\n' || e[-1] == '\r'))
+		*--e = '\0';
+	return s;
+}

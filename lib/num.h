@@ -28,4 +28,8 @@ int dl_parse_list(const char *s, double *out, int max);
  * Other digits: printf's %.*g.  +-0 prints "0"; inf and nan as %g does. */
 int dl_format_double(char *buf, double x, int digits);
 
+/* Blanks (space, tab, CR, LF) off both ends of s, in place; returns the
+ * first non-blank character. */
+char *dl_trim(char *s);
+
 #endif

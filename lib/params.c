@@ -88,16 +88,6 @@ static int assign(dl_params *p, char *key, char *val, const char *where, int unk
 	return DL_OK;
 }
 
-static char *trim(char *s)
-{
-	char *e;
-	while (*s == ' ' || *s == '\t')
-		s++;
-	e = s + strlen(s);
-	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\n' || e[-1] == '\r'))
-		*--e = '\0';
-	return s;
-}
 
 int dl_params_load(dl_params *p, const char *path, dl_err *e)
 {
@@ -121,7 +111,7 @@ int dl_params_load(dl_params *p, const char *path, dl_err *e)
 		snprintf(where, sizeof where, "%s:%ld", path, line);
 		if ((hash = strchr(buf, '#')))
 			*hash = '\0';
-		s = trim(buf);
+		s = dl_trim(buf);
 		if (*s == '\0')
 			continue;
 		if (!(eq = strchr(s, '='))) {
@@ -129,14 +119,14 @@ int dl_params_load(dl_params *p, const char *path, dl_err *e)
 			break;
 		}
 		*eq = '\0';
-		key = trim(s);
+		key = dl_trim(s);
 		int i = dl_params_index(p, key);
 		if (i >= 0 && seen[i]) {
 			code = dl_err_set(e, DL_EDATA, "%s: %s given twice in this file (first at line %s)", where, key,
 			                  strrchr(p->from[i], ':') + 1);
 			break;
 		}
-		code = assign(p, key, trim(eq + 1), where, DL_EDATA, e);
+		code = assign(p, key, dl_trim(eq + 1), where, DL_EDATA, e);
 		if (code == DL_OK)
 			seen[i] = 1;
 	}
@@ -159,7 +149,7 @@ int dl_params_set_arg(dl_params *p, const char *kv, dl_err *e)
 		return dl_err_set(e, DL_EUSAGE, "--set %s: expected key=value", kv);
 	}
 	*eq = '\0';
-	code = assign(p, trim(s), trim(eq + 1), "--set", DL_EUSAGE, e);
+	code = assign(p, dl_trim(s), dl_trim(eq + 1), "--set", DL_EUSAGE, e);
 	free(s);
 	return code;
 }

@@ -41,6 +41,18 @@ static int rhs(double t, const double *u, double *udot, void *user)
 	return dl_model_accel(c->m, t, y, y + n, c->Tm, udot + n, NULL) == 0 ? 0 : 1;
 }
 
+void dl_sim_opts_default(dl_sim_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->t_end = 60;
+	o->rate = 1000;
+	o->delta_init = o->twist_init = NAN;
+	o->integ.method = DL_CVODE_ADAMS;
+	o->integ.rtol = 1e-9;
+	o->integ.atol = 1e-13;
+	o->integ.erk_table = -1;
+}
+
 double dl_sim_torque(const dl_model *m, int have_torque, double torque, double accel, int compensate)
 {
 	double T0 = have_torque ? torque : accel * dl_model_rigid_inertia(m);

@@ -24,6 +24,11 @@ typedef struct dl_sim_opts {
 	const char *prog;     /* name for progress lines */
 } dl_sim_opts;
 
+/* simulate's defaults: 60 s at 1 kHz, rest, CVODE Adams, rtol 1e-9,
+ * atol 1e-13 (output error below 1e-6 of each signal's range), no
+ * progress; Tm = 0 (the caller sets the drive). */
+void dl_sim_opts_default(dl_sim_opts *o);
+
 /* One output sample.  y = (q, qd) of the model; row filled by dl_sim_row(). */
 typedef int (*dl_sim_sink)(double t, const double *y, const dl_model_aux *aux, void *user);
 

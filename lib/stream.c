@@ -29,16 +29,6 @@ struct dl_reader {
 	int eof;
 };
 
-static char *trim(char *s)
-{
-	char *e;
-	while (*s == ' ' || *s == '\t')
-		s++;
-	e = s + strlen(s);
-	while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\n' || e[-1] == '\r'))
-		*--e = '\0';
-	return s;
-}
 
 static int add_meta(dl_reader *r, const char *k, const char *v)
 {
@@ -143,7 +133,7 @@ dl_reader *dl_reader_open(const char *path, dl_err *e)
 		}
 	}
 	while ((st = get_line(r, e)) == 1) {
-		char *s = trim(r->buf);
+		char *s = dl_trim(r->buf);
 		if (*s == '\0') {
 			blank++;
 			continue;
@@ -154,20 +144,20 @@ dl_reader *dl_reader_open(const char *path, dl_err *e)
 			r->rec_line = r->line;
 			break;
 		}
-		s = trim(s + 1);
+		s = dl_trim(s + 1);
 		if (strncmp(s, "columns:", 8) == 0) {
 			if (r->ncols)
 				for (int i = 0; i < r->ncols; i++)
 					free(r->col[i]), free(r->unit[i]);
 			r->ncols = 0;
-			if (parse_columns(r, trim(s + 8), e) != DL_OK)
+			if (parse_columns(r, dl_trim(s + 8), e) != DL_OK)
 				goto fail;
 			continue;
 		}
 		char *eq = strstr(s, " = ");
 		if (eq) {
 			*eq = '\0';
-			if (strchr(trim(s), ' ') == NULL && add_meta(r, trim(s), trim(eq + 3)) != 0) {
+			if (strchr(dl_trim(s), ' ') == NULL && add_meta(r, dl_trim(s), dl_trim(eq + 3)) != 0) {
 				dl_err_set(e, DL_ENOMEM, "out of memory");
 				goto fail;
 			}
@@ -432,6 +422,16 @@ dl_writer *dl_writer_open(const char *path, int digits, dl_err *e)
 		free(w->path);
 		free(w);
 		return NULL;
+	}
+	return w;
+}
+
+dl_writer *dl_writer_open_tool(const char *path, int digits, const char *prog, const char *version, dl_err *e)
+{
+	dl_writer *w = dl_writer_open(path, digits, e);
+	if (w) {
+		dl_writer_meta(w, "tool", "%s", prog);
+		dl_writer_meta(w, "version", "%s", version);
 	}
 	return w;
 }

@@ -75,6 +75,9 @@ typedef struct dl_writer dl_writer;
 
 /* path NULL or "-": stdout.  digits: significant digits (17 round-trips). */
 dl_writer *dl_writer_open(const char *path, int digits, dl_err *e);
+/* dl_writer_open, then the provenance lines "# tool = prog" and
+ * "# version = DL_VERSION" every tool's stream opens with. */
+dl_writer *dl_writer_open_tool(const char *path, int digits, const char *prog, const char *version, dl_err *e);
 void dl_writer_meta(dl_writer *w, const char *key, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 void dl_writer_meta_double(dl_writer *w, const char *key, double v);

@@ -169,13 +169,9 @@ static int parse(int argc, char **argv, options *o)
 	o->compensate = 1;
 	o->torque = 31.168;
 	o->digits = 17;
-	o->sim.t_end = 150;
-	o->sim.rate = 10;
-	o->sim.delta_init = o->sim.twist_init = NAN;
-	o->sim.integ.method = DL_CVODE_ADAMS;
-	o->sim.integ.rtol = 1e-9;
-	o->sim.integ.atol = 1e-13;
-	o->sim.integ.erk_table = -1;
+	dl_sim_opts_default(&o->sim);
+	o->sim.t_end = 150;  /* the classification horizon */
+	o->sim.rate = 10;    /* the classifier uses angle increments: exact at any rate */
 	o->sim.prog = prog;
 	o->progress = isatty(2);
 	o->rule = dl_crit_rule_default(1);
@@ -614,12 +610,10 @@ int main(int argc, char **argv)
 		goto out;
 	}
 	cc.Omega_r_last = NAN;
-	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
-	dl_writer_meta(w, "tool", "%s", prog);
-	dl_writer_meta(w, "version", "%s", DL_VERSION);
 	dl_writer_meta(w, "case", "%s", cname);
 	dl_setup_write_header(w, &par, &m);
 	dl_writer_comment(w, "Dg_multiple scales Dg above; each row is one case");

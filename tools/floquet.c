@@ -204,12 +204,10 @@ int main(int argc, char **argv)
 			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg), " (try --method cvode-bdf or a looser --rtol)");
 		goto out;
 	}
-	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
-	dl_writer_meta(w, "tool", "%s", prog);
-	dl_writer_meta(w, "version", "%s", DL_VERSION);
 	dl_writer_meta_from(w, L.hdr, "in.");
 	dl_writer_meta(w, "in.file", "%s", dl_reader_name(L.hdr));
 	dl_writer_meta(w, "method", "%s", dl_integ_method_name(o.fo.method));

@@ -128,12 +128,10 @@ int main(int argc, char **argv)
 	if ((code = dl_ltv_fourier(&L, (int)o.order, &e)) != DL_OK)
 		goto out;
 	dl_ltv_recon_error(&L, err, scale);
-	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
-	dl_writer_meta(w, "tool", "%s", prog);
-	dl_writer_meta(w, "version", "%s", DL_VERSION);
 	dl_writer_meta_from(w, L.hdr, "in.");
 	dl_writer_meta(w, "in.file", "%s", dl_reader_name(L.hdr));
 	dl_writer_meta(w, "method", "FFTW r2c of each entry's %d samples, truncated at order %d", L.ns, L.order);

@@ -230,12 +230,10 @@ int main(int argc, char **argv)
 	memset(&L, 0, sizeof L);
 	if ((code = parse(argc, argv, &o)) != DL_OK)
 		return code;
-	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
-	dl_writer_meta(w, "tool", "%s", prog);
-	dl_writer_meta(w, "version", "%s", DL_VERSION);
 	if (strcmp(o.setup.model, "mathieu") == 0)
 		code = mathieu(&o, &L, w, &e);
 	else

@@ -242,12 +242,10 @@ int main(int argc, char **argv)
 		dl_err_print(prog, &e);
 		return code;
 	}
-	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
-	dl_writer_meta(w, "tool", "%s", prog);
-	dl_writer_meta(w, "version", "%s", DL_VERSION);
 	dl_setup_write_header(w, &par, &m);
 	dl_writer_meta(w, "sweep", "%s", o.sweep_omega ? "omega" : "delta0");
 	dl_writer_meta_double(w, "from", o.from);

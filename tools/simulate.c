@@ -101,13 +101,7 @@ static int parse(int argc, char **argv, options *o)
 	o->compensate = 1;
 	o->torque = 31.168;
 	o->digits = 17;
-	o->sim.t_end = 60;
-	o->sim.rate = 1000;
-	o->sim.delta_init = o->sim.twist_init = NAN;
-	o->sim.integ.method = DL_CVODE_ADAMS;
-	o->sim.integ.rtol = 1e-9;
-	o->sim.integ.atol = 1e-13;
-	o->sim.integ.erk_table = -1;
+	dl_sim_opts_default(&o->sim);
 	o->sim.progress = isatty(2);
 	o->sim.prog = prog;
 	while ((c = getopt_long(argc, argv, "p:s:o:h", lo, NULL)) != -1) {
@@ -217,12 +211,10 @@ int main(int argc, char **argv)
 		return code;
 	}
 	o.sim.Tm = dl_sim_torque(&m, o.have_torque, o.torque, o.accel, o.compensate);
-	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
-	dl_writer_meta(w, "tool", "%s", prog);
-	dl_writer_meta(w, "version", "%s", DL_VERSION);
 	dl_setup_write_header(w, &par, &m);
 	if (o.have_accel)
 		dl_writer_meta_double(w, "accel", o.accel);

@@ -144,12 +144,10 @@ int main(int argc, char **argv)
 		code = dl_err_set(&e, DL_ENOMEM, "out of memory");
 		goto out;
 	}
-	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
-	dl_writer_meta(w, "tool", "%s", prog);
-	dl_writer_meta(w, "version", "%s", DL_VERSION);
 	dl_setup_write_header(w, &par, &m);
 	dl_writer_meta_double(w, "torque", o.torque);
 	dl_writer_meta_double(w, "Tm", Tm);

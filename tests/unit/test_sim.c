@@ -20,15 +20,12 @@ static dl_model make(const char *name, const char *const *sets, int nset)
 static dl_sim_opts opts2(double Tm, double t_end, double rate, double rtol, double atol)
 {
 	dl_sim_opts o;
-	memset(&o, 0, sizeof o);
+	dl_sim_opts_default(&o);
 	o.Tm = Tm;
 	o.t_end = t_end;
 	o.rate = rate;
-	o.delta_init = o.twist_init = NAN;
-	o.integ.method = DL_CVODE_ADAMS;
 	o.integ.rtol = rtol;
 	o.integ.atol = atol;
-	o.integ.erk_table = -1;
 	return o;
 }
 
