@@ -342,11 +342,10 @@ void dl_kin_eval3(const dl_phys *p, const double z[3], dl_kin3 *k)
 	 * multiples of pi in the value, never in the derivatives: take the
 	 * unwrapped values from the closed form's definition. */
 	{
-		double s = sin(z[1]), cc = cos(z[1]), sd = sin(0.5 * z[1]), o = 2 * sd * sd;
+		double cc = cos(z[1]), sd = sin(0.5 * z[1]), o = 2 * sd * sd;
 		double Sp = sin(z[0]), Cp = cos(z[0]);
 		double Gv = z[0] + atan2(o * Sp * Cp, cc * Cp * Cp + Sp * Sp);
 		double vv = Gv + z[2] - p->phaseB, Sv = sin(vv), Cv = cos(vv);
-		(void)s;
 		k->k.th[1] = Gv;
 		k->k.th[2] = p->phaseB + vv + atan2(-o * Sv * Cv, Cv * Cv + cc * Sv * Sv);
 	}
