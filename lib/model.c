@@ -338,17 +338,9 @@ void dl_kin_eval3(const dl_phys *p, const double z[3], dl_kin3 *k)
 	jet_derivs(&phi, &k->k.th[0], k->k.g[0], k->k.H[0], k->T[0]);
 	jet_derivs(&G, &k->k.th[1], k->k.g[1], k->k.H[1], k->T[1]);
 	jet_derivs(&thL, &k->k.th[2], k->k.g[2], k->k.H[2], k->T[2]);
-	/* atan() of the ratio equals the atan2 of the closed form only up to
-	 * multiples of pi in the value, never in the derivatives: take the
-	 * unwrapped values from the closed form's definition. */
-	{
-		double cc = cos(z[1]), sd = sin(0.5 * z[1]), o = 2 * sd * sd;
-		double Sp = sin(z[0]), Cp = cos(z[0]);
-		double Gv = z[0] + atan2(o * Sp * Cp, cc * Cp * Cp + Sp * Sp);
-		double vv = Gv + z[2] - p->phaseB, Sv = sin(vv), Cv = cos(vv);
-		k->k.th[1] = Gv;
-		k->k.th[2] = p->phaseB + vv + atan2(-o * Sv * Cv, Cv * Cv + cc * Sv * Sv);
-	}
+	/* Both ratios have positive denominators (Dn, Df > 0), where
+	 * atan(N/D) = atan2(N, D): the jets' values are the unwrapped angles
+	 * of the closed form, computed independently. */
 }
 
 /* ---- equations of motion ---- */
