@@ -318,11 +318,14 @@ int dl_floquet_compute(const dl_ltv *L, const dl_floquet_opts *o, dl_floquet *F,
 		code = e ? e->code : DL_ENUM;
 		goto out;
 	}
-	/* Stop exactly at every sample time (so that the final stop at T never
-	 * lies behind the integrator), then exactly at T. */
+	/* The samples come from the integrator's interpolant; it never steps
+	 * past T (one stop time), and the last call lands on T exactly.
+	 * (Exact stops at all 64 samples cost 1.5x the steps.) */
+	if ((code = dl_integ_set_stop(ig, F->T, e)) != DL_OK)
+		goto out;
 	for (int m = 1; m <= ns; m++) {
-		double tm = F->T * m / ns;
-		if ((code = dl_integ_to_exact(ig, tm, m < ns ? Phis + (size_t)m * ny : F->Phi, e)) != DL_OK) {
+		double tm = m < ns ? F->T * m / ns : F->T;
+		if ((code = dl_integ_to(ig, tm, m < ns ? Phis + (size_t)m * ny : F->Phi, e)) != DL_OK) {
 			if (!isnan(c.t_singular))
 				code = dl_err_set(e, DL_ENUM, "M(t) is singular at t = %.9g: the mass matrix must be invertible",
 				                  c.t_singular);

@@ -221,6 +221,12 @@ static int advance(dl_integ *I, double tout, double *y, int exact, dl_err *e)
 int dl_integ_to(dl_integ *I, double tout, double *y, dl_err *e) { return advance(I, tout, y, 0, e); }
 int dl_integ_to_exact(dl_integ *I, double tout, double *y, dl_err *e) { return advance(I, tout, y, 1, e); }
 
+int dl_integ_set_stop(dl_integ *I, double tstop, dl_err *e)
+{
+	int flag = I->o.method == DL_ARKODE_ERK ? ERKStepSetStopTime(I->mem, tstop) : CVodeSetStopTime(I->mem, tstop);
+	return flag < 0 ? fail(I, e, "SetStopTime", flag) : DL_OK;
+}
+
 double dl_integ_time(const dl_integ *I)
 {
 	realtype t = I->t;

@@ -53,6 +53,10 @@ int dl_integ_reinit(dl_integ *it, double t0, const double *y0, dl_err *e);
 int dl_integ_to(dl_integ *it, double tout, double *y, dl_err *e);
 /* Advance exactly to tout (stop time), y(tout) into y. */
 int dl_integ_to_exact(dl_integ *it, double tout, double *y, dl_err *e);
+/* Never step past tstop (until it is reached): later dl_integ_to() calls
+ * before tstop interpolate, and dl_integ_to(tstop) lands on it exactly.
+ * One call instead of an exact stop at every output time. */
+int dl_integ_set_stop(dl_integ *it, double tstop, dl_err *e);
 double dl_integ_time(const dl_integ *it);   /* integrator's internal time */
 void dl_integ_get_stats(const dl_integ *it, dl_integ_stats *s);
 void dl_integ_free(dl_integ *it);
