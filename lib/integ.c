@@ -31,14 +31,17 @@ struct dl_integ {
 	SUNNonlinearSolver NLS;
 	double t;          /* time of the last return */
 	int failed_rhs;    /* sign of the last user RHS failure */
+	long nfailed_rhs;  /* right-hand-side calls that reported a failure */
 };
 
 static int rhs_bridge(realtype t, N_Vector y, N_Vector ydot, void *ud)
 {
 	dl_integ *I = ud;
 	int r = I->f(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot), I->user);
-	if (r)
+	if (r) {
 		I->failed_rhs = r;
+		I->nfailed_rhs++;
+	}
 	return r;
 }
 
@@ -210,8 +213,10 @@ static int advance(dl_integ *I, double tout, double *y, int exact, dl_err *e)
 	}
 	if (flag < 0) {
 		double tnow = dl_integ_time(I);
-		return dl_err_set(e, DL_ENUM, "integrator (%s) failed at t = %.9g s on the way to %.9g s: %s (flag %d)",
-		                  dl_integ_method_name(I->o.method), tnow, tout, explain(I->o.method, flag), flag);
+		return dl_err_set(e, DL_ENUM, "integrator (%s) failed at t = %.9g s on the way to %.9g s: %s (flag %d; "
+		                  "%ld right-hand-side calls refused their state)",
+		                  dl_integ_method_name(I->o.method), tnow, tout, explain(I->o.method, flag), flag,
+		                  I->nfailed_rhs);
 	}
 	I->t = tret;
 	memcpy(y, N_VGetArrayPointer(I->y), I->n * sizeof *y);
