@@ -25,7 +25,7 @@ DEPS      := $(LIB_OBJ:.o=.d) $(TOOL_SRC:tools/%.c=$(BUILD)/tools/%.d) $(TEST_SR
 # keep the objects of the tool and test pattern chains: deleting them as
 # intermediates would relink every tool on the next make and so put every
 # experiment that depends on a tool out of date
-.PRECIOUS: $(BUILD)/tools/%.o $(BUILD)/tests/unit/%.o
+.SECONDARY: $(TOOL_SRC:tools/%.c=$(BUILD)/tools/%.o) $(TEST_SRC:tests/unit/%.c=$(BUILD)/tests/unit/%.o)
 
 all: $(TOOLS)
 tests: $(TESTS)
