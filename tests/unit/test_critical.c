@@ -13,6 +13,7 @@
 #include "critical.h"
 #include "setup.h"
 #include "tap.h"
+#include "testmodel.h"
 
 /* ---- slope method ---- */
 
@@ -290,19 +291,7 @@ static void test_bisect(void)
 
 static dl_model make(const char *name, const char *const *sets, int nset)
 {
-	dl_setup s = {0};
-	dl_params p;
-	dl_model m;
-	dl_err e = {0};
-	s.model = name;
-	for (int i = 0; i < nset; i++)
-		dl_setup_add_set(&s, sets[i], &e);
-	if (dl_setup_model(&s, &p, &m, &e) != DL_OK) {
-		printf("Bail out! %s\n", e.msg);
-		exit(1);
-	}
-	dl_params_free(&p);
-	return m;
+	return test_model(name, NULL, sets, nset);
 }
 
 static void test_resonance(void)
