@@ -15,6 +15,18 @@ int dl_cli_double(const char *prog, const char *name, const char *arg, double *v
 	return 0;
 }
 
+int dl_cli_positive(const char *prog, const char *name, const char *arg, double *v, int strict, int *bad)
+{
+	if (dl_cli_double(prog, name, arg, v, bad) != 0)
+		return -1;
+	if (!(strict ? *v > 0 : *v >= 0)) {
+		fprintf(stderr, "%s: --%s %s: must be %s\n", prog, name, arg, strict ? "positive" : ">= 0");
+		(*bad)++;
+		return -1;
+	}
+	return 0;
+}
+
 int dl_cli_digits(const char *prog, const char *arg, int *digits, int *bad)
 {
 	long l;

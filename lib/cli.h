@@ -6,6 +6,8 @@
 
 /* A finite double. */
 int dl_cli_double(const char *prog, const char *name, const char *arg, double *v, int *bad);
+/* A finite double, > 0 (strict) or >= 0. */
+int dl_cli_positive(const char *prog, const char *name, const char *arg, double *v, int strict, int *bad);
 /* --digits: significant digits 1..17 of the output. */
 int dl_cli_digits(const char *prog, const char *arg, int *digits, int *bad);
 

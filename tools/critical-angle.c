@@ -56,6 +56,7 @@
 #include "critical.h"
 #include "cli.h"
 #include "num.h"
+#include "runopt.h"
 #include "orbit.h"
 #include "setup.h"
 #include "sim.h"
@@ -71,10 +72,8 @@ typedef struct {
 	double dg[MAX_DG];
 	int ndg;
 	const char *casename;
-	int have_torque, have_accel, compensate, digits, progress;
-	double torque, accel;
-	int have_tend;
-	dl_sim_opts sim;
+	int digits, progress;
+	dl_runopt run;                /* drive, start, horizon, integrator (shared with simulate) */
 	double omega_r;               /* 0: computed */
 	dl_crit_rule rule;            /* Omega_r filled per run */
 	double lo, hi, tol;           /* bisect [deg] */
@@ -130,8 +129,7 @@ static void usage(FILE *f)
 	        prog);
 }
 
-enum { O_FIRST = 256, O_METHOD, O_DG, O_CASE, O_TORQUE, O_ACCEL, O_NOCOMP, O_TINIT, O_SINIT, O_TEND, O_RATE,
-       O_RTOL, O_ATOL, O_INTEG, O_MAXSTEPS, O_OMEGAR, O_MARGIN, O_WINDOW, O_SWIN, O_SACC, O_LO, O_HI, O_TOL,
+enum { O_FIRST = 256, O_METHOD, O_DG, O_CASE, O_OMEGAR, O_MARGIN, O_WINDOW, O_SWIN, O_SACC, O_LO, O_HI, O_TOL,
        O_DRIFT, O_BLOCK, O_AFTER, O_DIGITS, O_PROGRESS, O_VERSION };
 
 static int num_opt(const char *name, const char *arg, double *v, int *bad)
@@ -139,40 +137,26 @@ static int num_opt(const char *name, const char *arg, double *v, int *bad)
 	return dl_cli_double(prog, name, arg, v, bad);
 }
 
-/* num_opt, then v > 0 (strict) or v >= 0 */
-static void pos_opt(const char *name, const char *arg, double *v, int strict, int *bad)
-{
-	if (num_opt(name, arg, v, bad) == 0 && !(strict ? *v > 0 : *v >= 0))
-		fprintf(stderr, "%s: --%s %s: must be %s\n", prog, name, arg, strict ? "positive" : ">= 0"), (*bad)++;
-}
-
 static int parse(int argc, char **argv, options *o)
 {
 	static const struct option lo[] = {
-		DL_SETUP_LONGOPTS, {"method", 1, 0, O_METHOD},
-		{"dg-multiples", 1, 0, O_DG}, {"case", 1, 0, O_CASE}, {"torque", 1, 0, O_TORQUE},
-		{"accel", 1, 0, O_ACCEL}, {"no-compensation", 0, 0, O_NOCOMP}, {"twist-init-deg", 1, 0, O_TINIT},
-		{"speed-init", 1, 0, O_SINIT}, {"t-end", 1, 0, O_TEND}, {"rate", 1, 0, O_RATE},
-		{"rtol", 1, 0, O_RTOL}, {"atol", 1, 0, O_ATOL}, {"integrator", 1, 0, O_INTEG},
-		{"max-steps", 1, 0, O_MAXSTEPS}, {"omega-r", 1, 0, O_OMEGAR}, {"margin", 1, 0, O_MARGIN},
+		DL_SETUP_LONGOPTS, DL_RUNOPT_LONGOPTS, {"integrator", 1, 0, DL_OPT_INTEGRATOR},
+		{"method", 1, 0, O_METHOD}, {"dg-multiples", 1, 0, O_DG}, {"case", 1, 0, O_CASE},
+		{"omega-r", 1, 0, O_OMEGAR}, {"margin", 1, 0, O_MARGIN},
 		{"window", 1, 0, O_WINDOW}, {"steady-window", 1, 0, O_SWIN}, {"steady-accel", 1, 0, O_SACC},
 		{"lo-deg", 1, 0, O_LO}, {"hi-deg", 1, 0, O_HI}, {"tol-deg", 1, 0, O_TOL}, {"drift", 1, 0, O_DRIFT},
 		{"block", 1, 0, O_BLOCK}, {"after", 1, 0, O_AFTER}, {"digits", 1, 0, O_DIGITS}, {"progress", 0, 0, O_PROGRESS},
 		{"output", 1, 0, 'o'}, {"help", 0, 0, 'h'}, {"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
 	int c, bad = 0;
-	double v;
-	long l;
 
 	memset(o, 0, sizeof *o);
 	o->dg[0] = 1;
 	o->ndg = 1;
-	o->compensate = 1;
-	o->torque = 31.168;
 	o->digits = 17;
-	dl_sim_opts_default(&o->sim);
-	o->sim.t_end = 150;  /* the classification horizon */
-	o->sim.rate = 10;    /* the classifier uses angle increments: exact at any rate */
-	o->sim.prog = prog;
+	dl_runopt_default(&o->run);
+	o->run.sim.t_end = 150;  /* the classification horizon */
+	o->run.sim.rate = 10;    /* the classifier uses angle increments: exact at any rate */
+	o->run.sim.prog = prog;
 	o->progress = isatty(2);
 	o->rule = dl_crit_rule_default(1);
 	o->lo = 2;
@@ -182,7 +166,8 @@ static int parse(int argc, char **argv, options *o)
 	o->block = 1;
 	o->after = 20;
 	while ((c = getopt_long(argc, argv, "p:s:o:h", lo, NULL)) != -1) {
-		if (dl_setup_option(&o->setup, c, optarg, prog, &bad))
+		if (dl_setup_option(&o->setup, c, optarg, prog, &bad) ||
+		    dl_runopt_option(&o->run, c, optarg, prog, &bad))
 			continue;
 		switch (c) {
 		case O_METHOD:
@@ -211,50 +196,14 @@ static int parse(int argc, char **argv, options *o)
 				fprintf(stderr, "%s: --case '%s': want one word\n", prog, optarg), bad++;
 			o->casename = optarg;
 			break;
-		case O_TORQUE:
-			if (num_opt("torque", optarg, &o->torque, &bad) == 0)
-				o->have_torque = 1;
-			break;
-		case O_ACCEL:
-			if (num_opt("accel", optarg, &o->accel, &bad) == 0)
-				o->have_accel = 1;
-			break;
-		case O_NOCOMP: o->compensate = 0; break;
-		case O_TINIT:
-			if (num_opt("twist-init-deg", optarg, &v, &bad) == 0)
-				o->sim.twist_init = v * M_PI / 180;
-			break;
-		case O_SINIT: num_opt("speed-init", optarg, &o->sim.speed_init, &bad); break;
-		case O_TEND:
-			pos_opt("t-end", optarg, &o->sim.t_end, 1, &bad);
-			o->have_tend = 1;
-			break;
-		case O_RATE: pos_opt("rate", optarg, &o->sim.rate, 1, &bad); break;
-		case O_RTOL:
-			if (num_opt("rtol", optarg, &o->sim.integ.rtol, &bad) == 0 &&
-			    !(o->sim.integ.rtol >= 1e-15 && o->sim.integ.rtol < 1))
-				fprintf(stderr, "%s: --rtol %s: must be in [1e-15, 1)\n", prog, optarg), bad++;
-			break;
-		case O_ATOL: pos_opt("atol", optarg, &o->sim.integ.atol, 1, &bad); break;
-		case O_INTEG:
-			if (dl_integ_method_parse(optarg, &o->sim.integ.method) != 0)
-				fprintf(stderr, "%s: --integrator %s: use cvode-adams, cvode-bdf or arkode-erk\n", prog, optarg),
-					bad++;
-			break;
-		case O_MAXSTEPS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1)
-				fprintf(stderr, "%s: --max-steps %s: must be a positive integer\n", prog, optarg), bad++;
-			else
-				o->sim.integ.max_steps = l;
-			break;
-		case O_OMEGAR: pos_opt("omega-r", optarg, &o->omega_r, 1, &bad); break;
-		case O_MARGIN: pos_opt("margin", optarg, &o->rule.margin, 0, &bad); break;
-		case O_WINDOW: pos_opt("window", optarg, &o->rule.window, 1, &bad); break;
-		case O_SWIN: pos_opt("steady-window", optarg, &o->rule.steady, 0, &bad); break;
-		case O_SACC: pos_opt("steady-accel", optarg, &o->rule.steady_accel, 1, &bad); break;
+		case O_OMEGAR: dl_cli_positive(prog, "omega-r", optarg, &o->omega_r, 1, &bad); break;
+		case O_MARGIN: dl_cli_positive(prog, "margin", optarg, &o->rule.margin, 0, &bad); break;
+		case O_WINDOW: dl_cli_positive(prog, "window", optarg, &o->rule.window, 1, &bad); break;
+		case O_SWIN: dl_cli_positive(prog, "steady-window", optarg, &o->rule.steady, 0, &bad); break;
+		case O_SACC: dl_cli_positive(prog, "steady-accel", optarg, &o->rule.steady_accel, 1, &bad); break;
 		case O_LO: num_opt("lo-deg", optarg, &o->lo, &bad); break;
 		case O_HI: num_opt("hi-deg", optarg, &o->hi, &bad); break;
-		case O_TOL: pos_opt("tol-deg", optarg, &o->tol, 1, &bad); break;
+		case O_TOL: dl_cli_positive(prog, "tol-deg", optarg, &o->tol, 1, &bad); break;
 		case O_DRIFT:
 			if (num_opt("drift", optarg, &o->drift, &bad) == 0) {
 				o->have_drift = 1;
@@ -262,8 +211,8 @@ static int parse(int argc, char **argv, options *o)
 					fprintf(stderr, "%s: --drift %s: must be negative (delta0 decreasing)\n", prog, optarg), bad++;
 			}
 			break;
-		case O_BLOCK: pos_opt("block", optarg, &o->block, 1, &bad); break;
-		case O_AFTER: pos_opt("after", optarg, &o->after, 1, &bad); break;
+		case O_BLOCK: dl_cli_positive(prog, "block", optarg, &o->block, 1, &bad); break;
+		case O_AFTER: dl_cli_positive(prog, "after", optarg, &o->after, 1, &bad); break;
 		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case O_PROGRESS: o->progress = 1; break;
 		case 'o': o->out = optarg; break;
@@ -276,17 +225,14 @@ static int parse(int argc, char **argv, options *o)
 		fprintf(stderr, "%s: unexpected argument '%s'\n", prog, argv[optind]), bad++;
 	if (!o->method)
 		fprintf(stderr, "%s: --method slope|bisect|orbit is required\n", prog), bad++;
-	if (o->have_torque && o->have_accel)
-		fprintf(stderr, "%s: --torque and --accel exclude each other\n", prog), bad++;
-	if (!o->have_accel)
-		o->have_torque = 1;
+	dl_runopt_finish(&o->run, prog, &bad);
 	if (!(o->lo < o->hi && o->lo >= 0 && o->hi < 90))
 		fprintf(stderr, "%s: --lo-deg %g, --hi-deg %g: want 0 <= lo < hi < 90\n", prog, o->lo, o->hi), bad++;
 	if (o->rule.steady > 0 && !(o->rule.steady_accel > 0))
 		fprintf(stderr, "%s: --steady-window needs --steady-accel\n", prog), bad++;
-	if (o->sim.t_end * o->sim.rate > 1e8)
+	if (o->run.sim.t_end * o->run.sim.rate > 1e8)
 		fprintf(stderr, "%s: --t-end times --rate is over 1e8 samples\n", prog), bad++;
-	if (o->method == M_SLOPE && fabs(o->block * o->sim.rate - floor(o->block * o->sim.rate + 0.5)) > 1e-9)
+	if (o->method == M_SLOPE && fabs(o->block * o->run.sim.rate - floor(o->block * o->run.sim.rate + 0.5)) > 1e-9)
 		fprintf(stderr, "%s: --block times --rate must be a whole number of samples\n", prog), bad++;
 	if (bad)
 		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
@@ -334,13 +280,13 @@ static int classify(double d, dl_crit_verdict *v, void *user, dl_err *e)
 	case_ctx *cc = user;
 	const options *o = cc->o;
 	dl_model m;
-	dl_sim_opts so = o->sim;
+	dl_sim_opts so = o->run.sim;
 	dl_crit_rule r;
 	int code;
 
 	if ((code = case_model(cc, d, &m, e)) != DL_OK)
 		return code;
-	so.Tm = dl_sim_torque(&m, o->have_torque, o->torque, o->accel, o->compensate);
+	so.Tm = dl_runopt_torque(&o->run, &m);
 	so.progress = 0;
 	if ((code = case_rule(cc, &m, so.Tm, &r, e)) != DL_OK)
 		return code;
@@ -385,7 +331,7 @@ static int run_slope(case_ctx *cc, row *rw, dl_writer *w, dl_err *e)
 {
 	const options *o = cc->o;
 	dl_model m;
-	dl_sim_opts so = o->sim;
+	dl_sim_opts so = o->run.sim;
 	dl_crit_rule r;
 	slope_ctx s = {0};
 	dl_crit_verdict v;
@@ -402,9 +348,9 @@ static int run_slope(case_ctx *cc, row *rw, dl_writer *w, dl_err *e)
 		return code;
 	if (!(d_start > o->lo))
 		return dl_err_set(e, DL_EUSAGE, "slope: delta0_deg = %g must start above --lo-deg %g", d_start, o->lo);
-	if (!o->have_tend)
+	if (!o->run.have_tend)
 		so.t_end = (d_start - o->lo) / -rate;
-	so.Tm = dl_sim_torque(&m, o->have_torque, o->torque, o->accel, o->compensate);
+	so.Tm = dl_runopt_torque(&o->run, &m);
 	so.progress = o->progress;
 	/* the stop rule's resonance speed: at the start of the drift */
 	if ((code = case_rule(cc, &m, so.Tm, &r, e)) != DL_OK)
@@ -482,13 +428,13 @@ static int run_bisect(case_ctx *cc, row *rw, dl_writer *w, dl_err *e)
 		return code;
 	if ((code = dl_crit_bisect(classify, cc, o->lo, o->hi, o->tol, &br, e)) != DL_OK) {
 		if (code == DL_ENUM)
-			dl_err_prefix(e, "%s, Dg x %g, horizon %g s", cc->casename, cc->dgk, o->sim.t_end);
+			dl_err_prefix(e, "%s, Dg x %g, horizon %g s", cc->casename, cc->dgk, o->run.sim.t_end);
 		return code;
 	}
 	rw->crit = br.crit;
 	rw->lo = br.lo;
 	rw->hi = br.hi;
-	rw->t_horizon = o->sim.t_end;
+	rw->t_horizon = o->run.sim.t_end;
 	rw->runs = br.runs;
 	rw->Omega_r = br.vhi.Omega_r;
 	dl_writer_comment(w, "%s Dg x %g: bisect: lo %.9g deg passes at t = %.6g s; hi %.9g deg: capture (%s, t = "
@@ -510,7 +456,7 @@ static int classify_orbit(double d, dl_crit_verdict *v, void *user, dl_err *e)
 
 	if ((code = case_model(cc, d, &m, e)) != DL_OK)
 		return code;
-	Tm = dl_sim_torque(&m, o->have_torque, o->torque, o->accel, o->compensate);
+	Tm = dl_runopt_torque(&o->run, &m);
 	if ((code = case_rule(cc, &m, Tm, &r, e)) != DL_OK)
 		return code;
 	if ((code = dl_orbit_peak_torque(&m, 0.5 * r.Omega_r, 1.15 * r.Omega_r, 40, &Tpk, &Wpk, e)) != DL_OK)
@@ -617,17 +563,9 @@ int main(int argc, char **argv)
 	dl_writer_meta(w, "case", "%s", cname);
 	dl_setup_write_header(w, &par, &m);
 	dl_writer_comment(w, "Dg_multiple scales Dg above; each row is one case");
-	if (o.have_accel)
-		dl_writer_meta_double(w, "accel", o.accel);
-	else
-		dl_writer_meta_double(w, "torque", o.torque);
-	dl_writer_meta(w, "compensation", "%s", o.compensate ? "seed eq. 3.6: Tm = T0 - T_Lc" : "none");
-	dl_writer_meta_double(w, "Tm", dl_sim_torque(&m, o.have_torque, o.torque, o.accel, o.compensate));
+	dl_runopt_header(w, &o.run, &m);
 	dl_writer_meta(w, "method", "%s", method_name[o.method]);
-	dl_writer_meta(w, "integrator", "%s", dl_integ_method_name(o.sim.integ.method));
-	dl_writer_meta_double(w, "rtol", o.sim.integ.rtol);
-	dl_writer_meta_double(w, "atol", o.sim.integ.atol);
-	dl_writer_meta_double(w, "rate", o.sim.rate);
+	dl_writer_meta_double(w, "rate", o.run.sim.rate);
 	if (o.omega_r > 0)
 		dl_writer_meta_double(w, "omega_r", o.omega_r);
 	else
@@ -646,18 +584,18 @@ int main(int argc, char **argv)
 		                  "(periodic orbits, quasi-static: no horizon)");
 		dl_writer_comment(w, "bracket_deg = hi_deg - lo_deg: lo_deg passes, hi_deg is captured");
 	} else if (o.method == M_BISECT) {
-		dl_writer_meta_double(w, "t_horizon", o.sim.t_end);
+		dl_writer_meta_double(w, "t_horizon", o.run.sim.t_end);
 		dl_writer_meta_double(w, "lo_deg", o.lo);
 		dl_writer_meta_double(w, "hi_deg", o.hi);
 		dl_writer_meta_double(w, "tol_deg", o.tol);
 		dl_writer_comment(w, "rule: passage when the mean output speed over %g s exceeds (1 + %g) Omega_r before "
 		                  "t_horizon = %g s; capture otherwise%s",
-		                  o.rule.window, o.rule.margin, o.sim.t_end,
+		                  o.rule.window, o.rule.margin, o.run.sim.t_end,
 		                  o.rule.steady > 0 ? ", or earlier when steady below Omega_r" : "");
 		dl_writer_comment(w, "bracket_deg = hi_deg - lo_deg: lo_deg passes, hi_deg is captured within t_horizon");
 	} else {
-		if (o.have_tend)
-			dl_writer_meta_double(w, "t_horizon", o.sim.t_end);
+		if (o.run.have_tend)
+			dl_writer_meta_double(w, "t_horizon", o.run.sim.t_end);
 		else
 			dl_writer_meta(w, "t_horizon", "%s", "time for delta0 to drift down to lo_deg (per row)");
 		dl_writer_meta_double(w, "lo_deg", o.lo);

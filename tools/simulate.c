@@ -33,6 +33,7 @@
 
 #include "cli.h"
 #include "num.h"
+#include "runopt.h"
 #include "setup.h"
 #include "sim.h"
 #include "stream.h"
@@ -41,9 +42,8 @@ static const char *prog = "simulate";
 
 typedef struct {
 	dl_setup setup;
-	int have_torque, have_accel, compensate, stats, digits;
-	double torque, accel;
-	dl_sim_opts sim;
+	dl_runopt run;      /* drive, start, horizon, integrator (shared with critical-angle) */
+	int stats, digits;
 	const char *out;
 } options;
 
@@ -75,90 +75,38 @@ static void usage(FILE *f)
 	        prog);
 }
 
-enum { O_FIRST = 256, O_TORQUE, O_ACCEL, O_NOCOMP, O_DINIT, O_TINIT, O_SINIT, O_TEND, O_RATE, O_RTOL, O_ATOL,
-       O_METHOD, O_MAXSTEPS, O_DIGITS, O_STATS, O_PROGRESS, O_VERSION };
-
-static int num_opt(const char *name, const char *arg, double *v, int *bad)
-{
-	return dl_cli_double(prog, name, arg, v, bad);
-}
+enum { O_FIRST = 256, O_DINIT, O_DIGITS, O_STATS, O_PROGRESS, O_VERSION };
 
 static int parse(int argc, char **argv, options *o)
 {
 	static const struct option lo[] = {
-		DL_SETUP_LONGOPTS, {"torque", 1, 0, O_TORQUE},
-		{"accel", 1, 0, O_ACCEL}, {"no-compensation", 0, 0, O_NOCOMP}, {"delta-init-deg", 1, 0, O_DINIT},
-		{"twist-init-deg", 1, 0, O_TINIT}, {"speed-init", 1, 0, O_SINIT}, {"t-end", 1, 0, O_TEND},
-		{"rate", 1, 0, O_RATE}, {"rtol", 1, 0, O_RTOL}, {"atol", 1, 0, O_ATOL}, {"method", 1, 0, O_METHOD},
-		{"max-steps", 1, 0, O_MAXSTEPS}, {"digits", 1, 0, O_DIGITS}, {"stats", 0, 0, O_STATS},
+		DL_SETUP_LONGOPTS, DL_RUNOPT_LONGOPTS, {"method", 1, 0, DL_OPT_METHOD},
+		{"delta-init-deg", 1, 0, O_DINIT}, {"digits", 1, 0, O_DIGITS}, {"stats", 0, 0, O_STATS},
 		{"progress", 0, 0, O_PROGRESS}, {"output", 1, 0, 'o'}, {"help", 0, 0, 'h'},
 		{"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
 	int c, bad = 0;
 	double v;
-	long l;
 
 	memset(o, 0, sizeof *o);
-	o->compensate = 1;
-	o->torque = 31.168;
 	o->digits = 17;
-	dl_sim_opts_default(&o->sim);
-	o->sim.progress = isatty(2);
-	o->sim.prog = prog;
+	dl_runopt_default(&o->run);
+	o->run.sim.progress = isatty(2);
+	o->run.sim.prog = prog;
 	while ((c = getopt_long(argc, argv, "p:s:o:h", lo, NULL)) != -1) {
-		if (dl_setup_option(&o->setup, c, optarg, prog, &bad))
+		if (dl_setup_option(&o->setup, c, optarg, prog, &bad) ||
+		    dl_runopt_option(&o->run, c, optarg, prog, &bad))
 			continue;
 		switch (c) {
-		case O_TORQUE:
-			if (num_opt("torque", optarg, &o->torque, &bad) == 0)
-				o->have_torque = 1;
-			break;
-		case O_ACCEL:
-			if (num_opt("accel", optarg, &o->accel, &bad) == 0)
-				o->have_accel = 1;
-			break;
-		case O_NOCOMP: o->compensate = 0; break;
 		case O_DINIT:
-			if (num_opt("delta-init-deg", optarg, &v, &bad) == 0) {
+			if (dl_cli_double(prog, "delta-init-deg", optarg, &v, &bad) == 0) {
 				if (!(fabs(v) < 90))
 					fprintf(stderr, "%s: --delta-init-deg %s: must be within (-90, 90)\n", prog, optarg), bad++;
-				o->sim.delta_init = v * M_PI / 180;
+				o->run.sim.delta_init = v * M_PI / 180;
 			}
-			break;
-		case O_TINIT:
-			if (num_opt("twist-init-deg", optarg, &v, &bad) == 0)
-				o->sim.twist_init = v * M_PI / 180;
-			break;
-		case O_SINIT: num_opt("speed-init", optarg, &o->sim.speed_init, &bad); break;
-		case O_TEND:
-			if (num_opt("t-end", optarg, &o->sim.t_end, &bad) == 0 && !(o->sim.t_end > 0))
-				fprintf(stderr, "%s: --t-end %s: must be positive\n", prog, optarg), bad++;
-			break;
-		case O_RATE:
-			if (num_opt("rate", optarg, &o->sim.rate, &bad) == 0 && !(o->sim.rate > 0))
-				fprintf(stderr, "%s: --rate %s: must be positive\n", prog, optarg), bad++;
-			break;
-		case O_RTOL:
-			if (num_opt("rtol", optarg, &o->sim.integ.rtol, &bad) == 0 &&
-			    !(o->sim.integ.rtol >= 1e-15 && o->sim.integ.rtol < 1))
-				fprintf(stderr, "%s: --rtol %s: must be in [1e-15, 1)\n", prog, optarg), bad++;
-			break;
-		case O_ATOL:
-			if (num_opt("atol", optarg, &o->sim.integ.atol, &bad) == 0 && !(o->sim.integ.atol > 0))
-				fprintf(stderr, "%s: --atol %s: must be positive\n", prog, optarg), bad++;
-			break;
-		case O_METHOD:
-			if (dl_integ_method_parse(optarg, &o->sim.integ.method) != 0)
-				fprintf(stderr, "%s: --method %s: use cvode-adams, cvode-bdf or arkode-erk\n", prog, optarg), bad++;
-			break;
-		case O_MAXSTEPS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1)
-				fprintf(stderr, "%s: --max-steps %s: must be a positive integer\n", prog, optarg), bad++;
-			else
-				o->sim.integ.max_steps = l;
 			break;
 		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case O_STATS: o->stats = 1; break;
-		case O_PROGRESS: o->sim.progress = 1; break;
+		case O_PROGRESS: o->run.sim.progress = 1; break;
 		case 'o': o->out = optarg; break;
 		case 'h': usage(stdout); exit(0);
 		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
@@ -167,11 +115,8 @@ static int parse(int argc, char **argv, options *o)
 	}
 	if (optind < argc)
 		fprintf(stderr, "%s: unexpected argument '%s'\n", prog, argv[optind]), bad++;
-	if (o->have_torque && o->have_accel)
-		fprintf(stderr, "%s: --torque and --accel exclude each other\n", prog), bad++;
-	if (!o->have_accel)
-		o->have_torque = 1;
-	if (o->sim.t_end * o->sim.rate > 1e9)
+	dl_runopt_finish(&o->run, prog, &bad);
+	if (o->run.sim.t_end * o->run.sim.rate > 1e9)
 		fprintf(stderr, "%s: --t-end times --rate is over 1e9 samples\n", prog), bad++;
 	if (bad)
 		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
@@ -210,36 +155,28 @@ int main(int argc, char **argv)
 		dl_err_print(prog, &e);
 		return code;
 	}
-	o.sim.Tm = dl_sim_torque(&m, o.have_torque, o.torque, o.accel, o.compensate);
+	o.run.sim.Tm = dl_runopt_torque(&o.run, &m);
 	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
 	dl_setup_write_header(w, &par, &m);
-	if (o.have_accel)
-		dl_writer_meta_double(w, "accel", o.accel);
-	else
-		dl_writer_meta_double(w, "torque", o.torque);
-	dl_writer_meta(w, "compensation", "%s", o.compensate ? "seed eq. 3.6: Tm = T0 - T_Lc" : "none");
-	dl_writer_meta_double(w, "Tm", o.sim.Tm);
-	dl_writer_meta_double(w, "t_end", o.sim.t_end);
-	dl_writer_meta_double(w, "rate", o.sim.rate);
-	dl_writer_meta_double(w, "delta_init", isnan(o.sim.delta_init) ? m.p.delta0 : o.sim.delta_init);
-	dl_writer_meta_double(w, "speed_init", o.sim.speed_init);
-	dl_writer_meta(w, "method", "%s", dl_integ_method_name(o.sim.integ.method));
-	dl_writer_meta_double(w, "rtol", o.sim.integ.rtol);
-	dl_writer_meta_double(w, "atol", o.sim.integ.atol);
+	dl_runopt_header(w, &o.run, &m);
+	dl_writer_meta_double(w, "t_end", o.run.sim.t_end);
+	dl_writer_meta_double(w, "rate", o.run.sim.rate);
+	dl_writer_meta_double(w, "delta_init", isnan(o.run.sim.delta_init) ? m.p.delta0 : o.run.sim.delta_init);
+	dl_writer_meta_double(w, "speed_init", o.run.sim.speed_init);
 	dl_writer_columns(w, dl_sim_columns);
 	sc.w = w;
 	sc.m = &m;
-	sc.o = &o.sim;
-	code = dl_sim_run(&m, &o.sim, sink, &sc, NULL, &st, &e);
+	sc.o = &o.run.sim;
+	code = dl_sim_run(&m, &o.run.sim, sink, &sc, NULL, &st, &e);
 	if (code != DL_OK)
 		/* a stream cut short says so in-band, for readers of stdout */
 		dl_writer_comment(w, "FAILED: %s", e.msg);
 	if (o.stats)
 		fprintf(stderr, "%s: %s: %ld steps, %ld rhs evaluations, %ld error-test failures, last step %.3g s\n",
-		        prog, dl_integ_method_name(o.sim.integ.method), st.steps, st.rhs_evals, st.err_fails, st.h_last);
+		        prog, dl_integ_method_name(o.run.sim.integ.method), st.steps, st.rhs_evals, st.err_fails, st.h_last);
 out:
 	code = dl_writer_finish(w, code, &e);
 	if (code != DL_OK)
