@@ -23,21 +23,14 @@ int dl_setup_add_set(dl_setup *s, const char *kv, dl_err *e)
 	return DL_OK;
 }
 
-int dl_setup_option(dl_setup *s, int c, const char *arg, const char *prog, int *bad)
+int dl_setup_option(dl_setup *s, int c, const char *arg, dl_err *e)
 {
-	dl_err e = {0};
-	int code;
 	switch (c) {
 	case DL_OPT_MODEL: s->model = arg; return 1;
-	case 'p': code = dl_setup_add_pfile(s, arg, &e); break;
-	case 's': code = dl_setup_add_set(s, arg, &e); break;
+	case 'p': return dl_setup_add_pfile(s, arg, e) == DL_OK ? 1 : -1;
+	case 's': return dl_setup_add_set(s, arg, e) == DL_OK ? 1 : -1;
 	default: return 0;
 	}
-	if (code != DL_OK) {
-		fprintf(stderr, "%s: %s\n", prog, e.msg);
-		(*bad)++;
-	}
-	return 1;
 }
 
 int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e)

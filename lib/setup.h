@@ -25,10 +25,10 @@ int dl_setup_add_set(dl_setup *s, const char *kv, dl_err *e);
  * option code DL_OPT_MODEL for --model (tools number their own from 256). */
 #define DL_OPT_MODEL 0x4d4f
 #define DL_SETUP_LONGOPTS {"model", 1, 0, DL_OPT_MODEL}, {"params", 1, 0, 'p'}, {"set", 1, 0, 's'}
-/* Handle getopt's c when it is one of those three: record it in s, on a
- * problem print "prog: message" and count it in *bad; returns 1 when c was
- * one of them (the caller then goes to the next option), 0 otherwise. */
-int dl_setup_option(dl_setup *s, int c, const char *arg, const char *prog, int *bad);
+/* A dl_cli_option_fn for those three: 1 when c was one of them and was
+ * recorded in s, -1 with e filled when refused, 0 when c is not one of
+ * them. */
+int dl_setup_option(dl_setup *s, int c, const char *arg, dl_err *e);
 
 /* Load files, then overrides, into p (initialised here; free with
  * dl_params_free) and build m.  Errors name file:line:key or --set. */

@@ -524,6 +524,9 @@ int dl_writer_finish(dl_writer *w, int code, dl_err *e)
 	int cc;
 	if (!w)
 		return code;
+	/* a stream on stdout cut short says so in-band, for its readers */
+	if (code != DL_OK && !w->tmp)
+		fprintf(w->f, "# FAILED: %s\n", e && e->msg[0] ? e->msg : "unknown error");
 	cc = dl_writer_close(w, code == DL_OK, &ce);
 	if (code == DL_OK && cc != DL_OK) {
 		if (e)

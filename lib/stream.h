@@ -96,8 +96,10 @@ FILE *dl_writer_file(dl_writer *w);
  * ok == 0: discard a -o file.  Frees w either way. */
 int dl_writer_close(dl_writer *w, int ok, dl_err *e);
 /* The single exit path of a tool: close w (NULL allowed) keeping the
- * output only when code is DL_OK; returns code, or the close's failure
- * (with e filled) when code was DL_OK and the final write failed. */
+ * output only when code is DL_OK (a stream on stdout cut short by a failure
+ * ends with the line "# FAILED: <e's message>"); returns code, or the
+ * close's failure (with e filled) when code was DL_OK and the final write
+ * failed. */
 int dl_writer_finish(dl_writer *w, int code, dl_err *e);
 
 #endif
