@@ -264,6 +264,8 @@ int dl_integ_to_exact(dl_integ *I, double tout, double *y, dl_err *e)
 int dl_integ_set_roots(dl_integ *I, int nroots, dl_root_fn g, dl_err *e)
 {
 	int flag;
+	if (nroots < 0 || nroots > DL_INTEG_MAX_ROOTS)
+		return dl_err_set(e, DL_EUSAGE, "%d switching functions: at most %d", nroots, DL_INTEG_MAX_ROOTS);
 	I->g = g;
 	I->nroots = g ? nroots : 0;
 	if (I->o.method == DL_ARKODE_ERK)

@@ -42,6 +42,7 @@ typedef struct dl_integ_opts {
 typedef struct dl_integ_stats {
 	long steps, rhs_evals, err_fails, nonlin_fails, jac_evals;
 	double h_last;
+	long switches;   /* lib/sim: switches of a drive's mode (restarts) */
 } dl_integ_stats;
 
 typedef struct dl_integ dl_integ;
@@ -74,7 +75,7 @@ int dl_integ_set_roots(dl_integ *it, int nroots, dl_root_fn g, dl_err *e);
  * +1 / -1 for the functions that crossed upward / downward, 0 for the
  * others.  A discontinuity there (a limit switching on) is the caller's
  * business: change its right-hand side, then dl_integ_reinit(it, *t, y').
- * Negative codes: DL_ENUM etc. with e filled. */
+ * Otherwise an error code (DL_ENUM, ...) with e filled. */
 #define DL_INTEG_ROOT (-100)
 int dl_integ_to_event(dl_integ *it, double tout, double *t, double *y, int *dir, dl_err *e);
 /* Never step past tstop (until it is reached): later dl_integ_to() calls

@@ -2,8 +2,8 @@
  *
  * No tool calls setlocale(), so the process stays in the "C" locale and
  * strtod()/printf() use '.' whatever LANG or LC_NUMERIC say.  That is the
- * whole of our locale handling, and tests/cli.sh checks it with a comma
- * locale in the environment.
+ * whole of our locale handling, and tests/cli/simulate.sh and
+ * tests/cli/stft.sh check it with a comma locale in the environment.
  */
 #ifndef DL_NUM_H
 #define DL_NUM_H

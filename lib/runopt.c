@@ -14,6 +14,9 @@ void dl_runopt_default(dl_runopt *r)
 	dl_sim_opts_default(&r->sim);
 	r->torque = 31.168;
 	r->compensate = 1;
+	r->drive_def = &dl_drive_defs[DL_DRIVE_TORQUE];
+	r->ref_accel = 2;
+	r->ref_max = INFINITY;
 }
 
 int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
@@ -68,7 +71,32 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 			return dl_err_set(e, DL_EUSAGE, "--%s %s: use cvode-adams, cvode-bdf or arkode-erk",
 			                  c == DL_OPT_METHOD ? "method" : "integrator", arg), -1;
 		return 1;
-	case DL_OPT_END:
+	case DL_OPT_DRIVE:
+		if (!(r->drive_def = dl_drive_find(arg)))
+			return dl_err_set(e, DL_EUSAGE, "--drive %s: unknown drive (%s)", arg, dl_drive_names()), -1;
+		return 1;
+	case DL_OPT_VOLTAGE:
+		r->have_voltage = 1;
+		return dl_cli_double("voltage", arg, &r->voltage, e) == 0 ? 1 : -1;
+	case DL_OPT_REF_ACCEL:
+		r->have_ref = 1;
+		return dl_cli_positive("ref-accel", arg, &r->ref_accel, 0, e) == 0 ? 1 : -1;
+	case DL_OPT_REF_MAX:
+		r->have_ref = 1;
+		return dl_cli_positive("ref-max", arg, &r->ref_max, 0, e) == 0 ? 1 : -1;
+	case DL_OPT_END: {
+		int id = r->drive_def ? r->drive_def->id : DL_DRIVE_TORQUE;
+		if (id != DL_DRIVE_TORQUE && (r->have_torque || r->have_accel || !r->compensate))
+			return dl_err_set(e, DL_EUSAGE, "--torque, --accel and --no-compensation go with --drive torque, not "
+			                  "--drive %s", r->drive_def->name), -1;
+		if (r->have_voltage && id != DL_DRIVE_DC)
+			return dl_err_set(e, DL_EUSAGE, "--voltage goes with --drive dc, not --drive %s", r->drive_def->name), -1;
+		if (id == DL_DRIVE_DC && !r->have_voltage)
+			return dl_err_set(e, DL_EUSAGE, "--drive dc needs --voltage V"), -1;
+		if (r->have_ref && !r->drive_def->pid)
+			return dl_err_set(e, DL_EUSAGE, "--ref-accel and --ref-max go with a controller (--drive pid, pid-dc), "
+			                  "not --drive %s", r->drive_def->name), -1;
+	}
 		if (r->have_torque && r->have_accel)
 			return dl_err_set(e, DL_EUSAGE, "--torque and --accel exclude each other"), -1;
 		if (!r->have_accel)
@@ -80,6 +108,20 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 	}
 }
 
+int dl_runopt_setup(dl_runopt *r, dl_setup *s, dl_params *p, dl_model *m, dl_err *e)
+{
+	int code;
+	s->drive = r->drive_def;
+	if ((code = dl_setup_model(s, p, m, e)) != DL_OK)
+		return code;
+	r->sim.Tm = dl_runopt_torque(r, m);
+	if ((code = dl_drive_init(&r->drive, r->drive_def, p, m, r->sim.Tm, r->voltage, r->ref_accel, r->ref_max, e)) !=
+	    DL_OK)
+		return code;
+	r->sim.drive = &r->drive;
+	return DL_OK;
+}
+
 double dl_runopt_torque(const dl_runopt *r, const dl_model *m)
 {
 	return dl_sim_torque(m, r->have_torque, r->torque, r->accel, r->compensate);
@@ -87,12 +129,17 @@ double dl_runopt_torque(const dl_runopt *r, const dl_model *m)
 
 void dl_runopt_header(dl_writer *w, const dl_runopt *r, const dl_model *m)
 {
+	if (r->drive_def->id != DL_DRIVE_TORQUE) {
+		dl_drive_header(w, &r->drive);
+		goto integ;
+	}
 	if (r->have_accel)
 		dl_writer_meta_double(w, "accel", r->accel);
 	else
 		dl_writer_meta_double(w, "torque", r->torque);
 	dl_writer_meta(w, "compensation", "%s", r->compensate ? "seed eq. 3.6: Tm = T0 - T_Lc" : "none");
 	dl_writer_meta_double(w, "Tm", dl_runopt_torque(r, m));
+integ:
 	dl_writer_meta(w, "integrator", "%s", dl_integ_method_name(r->sim.integ.method));
 	dl_writer_meta_double(w, "rtol", r->sim.integ.rtol);
 	dl_writer_meta_double(w, "atol", r->sim.integ.atol);

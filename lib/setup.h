@@ -4,6 +4,7 @@
 #ifndef DL_SETUP_H
 #define DL_SETUP_H
 
+#include "drive.h"
 #include "model.h"
 #include "stream.h"
 
@@ -15,6 +16,7 @@ typedef struct dl_setup {
 	int npfile;
 	const char *set[DL_SETUP_MAX];     /* --set, in order */
 	int nset;
+	const dl_drive_def *drive;         /* its parameter keys join the model's; NULL: none */
 } dl_setup;
 
 /* Collect one option; DL_EUSAGE when there are too many. */
@@ -30,8 +32,9 @@ int dl_setup_add_set(dl_setup *s, const char *kv, dl_err *e);
  * them. */
 int dl_setup_option(dl_setup *s, int c, const char *arg, dl_err *e);
 
-/* Load files, then overrides, into p (initialised here; free with
- * dl_params_free) and build m.  Errors name file:line:key or --set. */
+/* Load files, then overrides, into p (initialised here with the model's
+ * keys and those of s->drive; free with dl_params_free) and build m.
+ * Errors name file:line:key or --set; a key of another drive says so. */
 int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e);
 
 /* "# model = 3dof", every parameter with where it came from, and the

@@ -8,8 +8,24 @@
 typedef struct {
 	const dl_model *m;
 	dl_state_map map;
-	double Tm;
+	double Tm;                /* constant-torque drive */
+	const dl_drive *drive;    /* NULL: the constant Tm */
+	dl_drive_mode mode;       /* the drive's hybrid mode, changed at switches only */
 } rhs_ctx;
+
+/* The drive at (t, q, qd, x): its torque, and the drive states' rates into
+ * xdot (may be NULL); out may be NULL. */
+static double drive_torque(const rhs_ctx *c, double t, const double *q, const double *qd, const double *x,
+                           dl_drive_out *out, double *xdot)
+{
+	double z[3], zd[3];
+	dl_drive_out o;
+	if (!c->drive)
+		return c->Tm;
+	dl_model_full(c->m, t, q, qd, z, zd);
+	dl_drive_eval(c->drive, &c->mode, t, z, zd, x, out ? out : &o, xdot);
+	return (out ? out : &o)->Tm;
+}
 
 /* delta within (-90, 90) degrees by this margin [rad]: the mass matrix is
  * singular at 90 degrees, where the Cardan joint locks. */
@@ -25,7 +41,45 @@ static int rhs(double t, const double *u, double *udot, void *user)
 		return 1;  /* delta left (-90, 90) degrees: ask for a smaller step */
 	/* d(q_h)/dt = u's velocity part; d(delta_h')/dt = delta'' (linear drift of delta0) */
 	memcpy(udot, u + n, n * sizeof *u);
-	return dl_model_accel(c->m, t, q, qd, c->Tm, udot + n, NULL) == 0 ? 0 : 1;
+	double Tm = drive_torque(c, t, q, qd, u + 2 * n, NULL, udot + 2 * n);
+	return dl_model_accel(c->m, t, q, qd, Tm, udot + n, NULL) == 0 ? 0 : 1;
+}
+
+static int roots(double t, const double *u, double *g, void *user)
+{
+	rhs_ctx *c = user;
+	double q[DL_MAX_DOF], qd[DL_MAX_DOF], z[3], zd[3];
+	dl_state_unpack(&c->map, t, u, q, qd);
+	dl_model_full(c->m, t, q, qd, z, zd);
+	dl_drive_roots(c->drive, t, z, zd, u + 2 * c->map.n, g);
+	return 0;
+}
+
+/* The drive's mode after time t (dir: crossing directions at a switch). */
+static void set_mode(rhs_ctx *c, double t, const double *u, const int *dir)
+{
+	double q[DL_MAX_DOF], qd[DL_MAX_DOF], z[3], zd[3];
+	dl_state_unpack(&c->map, t, u, q, qd);
+	dl_model_full(c->m, t, q, qd, z, zd);
+	dl_drive_mode_at(c->drive, t, z, zd, u + 2 * c->map.n, dir, &c->mode);
+}
+
+/* Advance to tout through every switch of the drive on the way: at each,
+ * the mode changes and the integrator restarts (its history belongs to the
+ * old right-hand side). */
+static int advance(dl_integ *I, rhs_ctx *c, int nroots, double tout, double *u, long *nswitch, dl_err *e)
+{
+	int code, dir[DL_INTEG_MAX_ROOTS];
+	double tr;
+	if (!nroots)
+		return dl_integ_to(I, tout, u, e);
+	while ((code = dl_integ_to_event(I, tout, &tr, u, dir, e)) == DL_INTEG_ROOT) {
+		set_mode(c, tr, u, dir);
+		(*nswitch)++;
+		if ((code = dl_integ_reinit(I, tr, u, e)) != DL_OK)
+			return code;
+	}
+	return code;
 }
 
 void dl_sim_opts_default(dl_sim_opts *o)
@@ -49,14 +103,16 @@ double dl_sim_torque(const dl_model *m, int have_torque, double torque, double a
 int dl_sim_run(const dl_model *m, const dl_sim_opts *o, dl_sim_sink sink, void *user, double *stopped_at,
                dl_integ_stats *st, dl_err *e)
 {
-	rhs_ctx c = {m, {0}, o->Tm};
-	double q[DL_MAX_DOF] = {0}, qd[DL_MAX_DOF] = {0}, u[DL_STATE_MAX], qdd[DL_MAX_DOF];
+	const dl_drive *d = o->drive && o->drive->def->id != DL_DRIVE_TORQUE ? o->drive : NULL;
+	rhs_ctx c = {m, {0}, o->Tm, d, {0, 0}};
+	double q[DL_MAX_DOF] = {0}, qd[DL_MAX_DOF] = {0}, u[DL_STATE_MAX] = {0}, qdd[DL_MAX_DOF];
 	dl_model_aux aux;
+	dl_drive_out dout = {0};
 	dl_integ *I;
-	long N = (long)floor(o->t_end * o->rate * (1 + 1e-12));
-	int code = DL_OK;
+	long N = (long)floor(o->t_end * o->rate * (1 + 1e-12)), nswitch = 0;
+	int code = DL_OK, nroots = d ? dl_drive_nroots(d) : 0;
 
-	dl_state_map_init(&c.map, m, 0);
+	dl_state_map_init(&c.map, m, d ? d->x.nx : 0);
 	if (stopped_at)
 		*stopped_at = NAN;
 	/* initial state: angles, then every shaft turning at speed_init.
@@ -74,16 +130,24 @@ int dl_sim_run(const dl_model *m, const dl_sim_opts *o, dl_sim_sink sink, void *
 	if (c.map.idelta >= 0)
 		qd[c.map.idelta] = m->p.delta0_rate;  /* delta_h'(0) = 0: delta starts moving with delta0(t) */
 	dl_state_pack(&c.map, 0, q, qd, u);
+	if (d) {
+		dl_drive_x0(d, m, qd, u + 2 * c.map.n);
+		if (nroots)
+			set_mode(&c, 0, u, NULL);
+	}
 	I = dl_integ_alloc(c.map.size, rhs, &c, 0.0, u, &o->integ, e);
 	if (!I)
 		return e ? e->code : DL_ENUM;
+	if (nroots && (code = dl_integ_set_roots(I, nroots, roots, e)) != DL_OK)
+		goto out;
 	for (long i = 0; i <= N; i++) {
 		double t = (double)i / o->rate;
-		dl_sim_sample smp = {t, q, qd, o->Tm, &aux};
-		if (i > 0 && (code = dl_integ_to(I, t, u, e)) != DL_OK)
+		dl_sim_sample smp = {t, q, qd, u + 2 * c.map.n, o->Tm, &aux, d ? &dout : NULL};
+		if (i > 0 && (code = advance(I, &c, nroots, t, u, &nswitch, e)) != DL_OK)
 			break;
 		dl_state_unpack(&c.map, t, u, q, qd);
-		if (dl_model_accel(m, t, q, qd, o->Tm, qdd, &aux) != 0) {
+		smp.Tm = drive_torque(&c, t, q, qd, u + 2 * c.map.n, &dout, NULL);
+		if (dl_model_accel(m, t, q, qd, smp.Tm, qdd, &aux) != 0) {
 			code = dl_err_set(e, DL_ENUM, "mass matrix not positive definite at t = %.9g s", t);
 			break;
 		}
@@ -95,8 +159,11 @@ int dl_sim_run(const dl_model *m, const dl_sim_opts *o, dl_sim_sink sink, void *
 		if (o->progress && i % DL_SIM_PROGRESS_EVERY == 0)
 			o->progress(t, o->t_end, o->progress_user);
 	}
-	if (st)
+out:
+	if (st) {
 		dl_integ_get_stats(I, st);
+		st->switches = nswitch;
+	}
 	dl_integ_free(I);
 	return code;
 }
@@ -122,19 +189,41 @@ const dl_sim_col dl_sim_cols[DL_NCOLS] = {
 	[DL_COL_PDISS] = {"Pdiss", "W", "dissipated power 2 D"},
 };
 
-void dl_sim_colspec(char *buf)
+/* After the drive columns, for every drive but the constant torque (whose
+ * output keeps the 18 columns it always had).  The voltage is "Va", not
+ * "V": V is the potential energy. */
+const dl_sim_col dl_sim_drive_cols[DL_NDCOLS] = {
+	[DL_DCOL_REF - DL_NCOLS] = {"Omega_ref", "rad/s", "reference speed"},
+	[DL_DCOL_ERR - DL_NCOLS] = {"err", "rad/s", "speed error Omega_ref - dphi"},
+	[DL_DCOL_VA - DL_NCOLS] = {"Va", "V", "motor voltage (0: no motor)"},
+	[DL_DCOL_IA - DL_NCOLS] = {"ia", "A", "armature current (0: no motor)"},
+	[DL_DCOL_U - DL_NCOLS] = {"u", "", "controller output before the limit (N*m for pid, V otherwise)"},
+	[DL_DCOL_PEL - DL_NCOLS] = {"Pel", "W", "electrical input Va ia"},
+	[DL_DCOL_PCU - DL_NCOLS] = {"Pcu", "W", "copper loss Ra ia^2"},
+	[DL_DCOL_PMECH - DL_NCOLS] = {"Pmech", "W", "motor's mechanical output Tm dphi"},
+};
+
+static const dl_sim_col *col(int i) { return i < DL_NCOLS ? &dl_sim_cols[i] : &dl_sim_drive_cols[i - DL_NCOLS]; }
+
+int dl_sim_ncols(const dl_sim_opts *o)
+{
+	return o->drive && o->drive->def->id != DL_DRIVE_TORQUE ? DL_NCOLS + DL_NDCOLS : DL_NCOLS;
+}
+
+void dl_sim_colspec(const dl_sim_opts *o, char *buf)
 {
 	size_t len = 0;
 	buf[0] = '\0';
-	for (int i = 0; i < DL_NCOLS; i++)
-		len += snprintf(buf + len, DL_SIM_COLSPEC_MAX - len, "%s%s[%s]", i ? " " : "", dl_sim_cols[i].name,
-		                dl_sim_cols[i].unit);
+	for (int i = 0; i < dl_sim_ncols(o); i++) {
+		const char *unit = i == DL_DCOL_U ? o->drive->def->u_unit : col(i)->unit;
+		len += snprintf(buf + len, DL_SIM_COLSPEC_MAX - len, "%s%s[%s]", i ? " " : "", col(i)->name, unit);
+	}
 }
 
 int dl_sim_col_index(const char *name)
 {
-	for (int i = 0; i < DL_NCOLS; i++)
-		if (strcmp(dl_sim_cols[i].name, name) == 0)
+	for (int i = 0; i < DL_NCOLS + DL_NDCOLS; i++)
+		if (strcmp(col(i)->name, name) == 0)
 			return i;
 	return -1;
 }
@@ -162,4 +251,15 @@ void dl_sim_row(const dl_model *m, const dl_sim_sample *s, double *row)
 	row[DL_COL_PIN] = aux->Pin;
 	row[DL_COL_PLOAD] = aux->Pload;
 	row[DL_COL_PDISS] = 2 * aux->D;
+	if (s->drive) {
+		const dl_drive_out *d = s->drive;
+		row[DL_DCOL_REF] = d->Omega_ref;
+		row[DL_DCOL_ERR] = d->err;
+		row[DL_DCOL_VA] = d->Va;
+		row[DL_DCOL_IA] = d->ia;
+		row[DL_DCOL_U] = d->u;
+		row[DL_DCOL_PEL] = d->Pel;
+		row[DL_DCOL_PCU] = d->Pcu;
+		row[DL_DCOL_PMECH] = d->Pmech;
+	}
 }

@@ -13,6 +13,7 @@
 #ifndef DL_SIM_H
 #define DL_SIM_H
 
+#include "drive.h"
 #include "integ.h"
 #include "model.h"
 #include "state.h"
@@ -21,7 +22,8 @@
 typedef void (*dl_progress_fn)(double t, double t_end, void *user);
 
 typedef struct dl_sim_opts {
-	double Tm;            /* drive torque actually applied [N m] */
+	double Tm;            /* constant drive torque actually applied [N m] */
+	const dl_drive *drive;  /* NULL or the torque drive: the constant Tm; else this drive */
 	double t_end;         /* [s] */
 	double rate;          /* samples per second */
 	double delta_init;    /* delta(0) [rad] (3-DOF); NAN: delta0 */
@@ -46,8 +48,10 @@ void dl_sim_opts_default(dl_sim_opts *o);
 typedef struct dl_sim_sample {
 	double t;
 	const double *q, *qd;     /* ndof each */
+	const double *x;          /* the drive's states */
 	double Tm;                /* drive torque [N m] */
 	const dl_model_aux *aux;
+	const dl_drive_out *drive;  /* NULL for the constant torque */
 } dl_sim_sample;
 
 typedef int (*dl_sim_sink)(const dl_sim_sample *s, void *user);
@@ -74,12 +78,21 @@ enum {
 	DL_COL_PLOAD, DL_COL_PDISS, DL_NCOLS
 };
 extern const dl_sim_col dl_sim_cols[DL_NCOLS];
-/* "t[s] phi[rad] ..." of the table into buf (at least DL_SIM_COLSPEC_MAX). */
+/* The drive's columns, after those, for every drive but the constant
+ * torque. */
+enum { DL_DCOL_REF = DL_NCOLS, DL_DCOL_ERR, DL_DCOL_VA, DL_DCOL_IA, DL_DCOL_U, DL_DCOL_PEL, DL_DCOL_PCU,
+       DL_DCOL_PMECH, DL_NCOLS_ALL };
+#define DL_NDCOLS (DL_NCOLS_ALL - DL_NCOLS)
+extern const dl_sim_col dl_sim_drive_cols[DL_NDCOLS];
+/* Columns of a run with options o: DL_NCOLS or DL_NCOLS_ALL. */
+int dl_sim_ncols(const dl_sim_opts *o);
+/* "t[s] phi[rad] ..." of the run's columns into buf (at least
+ * DL_SIM_COLSPEC_MAX). */
 #define DL_SIM_COLSPEC_MAX 1024
-void dl_sim_colspec(char *buf);
+void dl_sim_colspec(const dl_sim_opts *o, char *buf);
 /* Index of the column called name, -1 if none. */
 int dl_sim_col_index(const char *name);
-/* The row of a sample, DL_NCOLS values in the table's order. */
+/* The row of a sample, dl_sim_ncols() values in the table's order. */
 void dl_sim_row(const dl_model *m, const dl_sim_sample *s, double *row);
 
 #endif

@@ -94,14 +94,15 @@ static const dl_cli_def cli = {"p:s:o:", longopts, usage, 0, 0, NULL, NULL};
 typedef struct {
 	dl_writer *w;
 	const dl_model *m;
-	double row[DL_NCOLS];
+	int ncols;
+	double row[DL_NCOLS_ALL];
 } sink_ctx;
 
 static int sink(const dl_sim_sample *smp, void *user)
 {
 	sink_ctx *s = user;
 	dl_sim_row(s->m, smp, s->row);
-	dl_writer_row(s->w, s->row, DL_NCOLS);
+	dl_writer_row(s->w, s->row, s->ncols);
 	return 0;
 }
 
@@ -123,19 +124,19 @@ int main(int argc, char **argv)
 		o.run.sim.progress = dl_cli_progress;
 	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
 		return code == DL_CLI_DONE ? 0 : code;
-	if ((code = dl_setup_model(&o.setup, &par, &m, &e)) != DL_OK)
-		return dl_cli_exit(NULL, code, &e);
-	o.run.sim.Tm = dl_runopt_torque(&o.run, &m);
+	if ((code = dl_runopt_setup(&o.run, &o.setup, &par, &m, &e)) != DL_OK)
+		goto out;
 	if (!(w = dl_writer_open_tool(o.out, o.digits, "simulate", DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
 	dl_setup_write_header(w, &par, &m);
 	dl_runopt_header(w, &o.run, &m);
-	dl_sim_colspec(cols);
+	dl_sim_colspec(&o.run.sim, cols);
 	dl_writer_columns(w, cols);
 	sc.w = w;
 	sc.m = &m;
+	sc.ncols = dl_sim_ncols(&o.run.sim);
 	code = dl_sim_run(&m, &o.run.sim, sink, &sc, NULL, &st, &e);
 	if (o.stats)
 		fprintf(stderr, "simulate: %s: %ld steps, %ld rhs evaluations, %ld error-test failures, last step %.3g s\n",
