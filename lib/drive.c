@@ -246,14 +246,17 @@ int dl_drive_nroots(const dl_drive *d)
 	return d->def->pid && isfinite(u_limit(d)) ? 3 : 0;
 }
 
-void dl_drive_roots(const dl_drive *d, double t, const double *z, const double *zd, const double *x, double *g)
+void dl_drive_roots(const dl_drive *d, const dl_drive_mode *mode, double t, const double *z, const double *zd,
+                    const double *x, double *g)
 {
 	pid_sig s;
 	double lim = u_limit(d);
 	pid_eval(d, t, z, zd, x, &s);
 	g[0] = s.u - lim;
 	g[1] = s.u + lim;
-	g[2] = s.gI;
+	/* the clamp's switch matters only while saturated: elsewhere a constant,
+	 * or every zero crossing of a settled error would restart the run */
+	g[2] = mode && mode->sat ? s.gI : 1;
 }
 
 void dl_drive_mode_at(const dl_drive *d, double t, const double *z, const double *zd, const double *x,
@@ -261,10 +264,11 @@ void dl_drive_mode_at(const dl_drive *d, double t, const double *z, const double
 {
 	double g[3];
 	int sgnI;
+	const dl_drive_mode saturated = {1, 0};  /* so that g[2] is the integrals' push */
 	mode->sat = mode->clamp = 0;
 	if (dl_drive_nroots(d) == 0)
 		return;
-	dl_drive_roots(d, t, z, zd, x, g);
+	dl_drive_roots(d, &saturated, t, z, zd, x, g);
 	/* at a switch g is zero to rounding: the crossing direction decides */
 	if (dir && dir[0])
 		mode->sat = dir[0] > 0 ? 1 : 0;

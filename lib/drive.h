@@ -123,10 +123,12 @@ void dl_drive_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const
                    const double *x, dl_drive_out *out, double *xdot);
 
 /* Switching functions (at most 3): u - umax, u + umax (umax = Tmax or
- * Vmax / Ka), and e1 + e2-part (the error whose sign decides the clamp).
+ * Vmax / Ka), and Ki e1 + Ki2 e2 (whose sign decides the clamp; a
+ * constant 1 while the output is not saturated).
  * Returns their count (0 when the output is never limited). */
 int dl_drive_nroots(const dl_drive *d);
-void dl_drive_roots(const dl_drive *d, double t, const double *z, const double *zd, const double *x, double *g);
+void dl_drive_roots(const dl_drive *d, const dl_drive_mode *mode, double t, const double *z, const double *zd,
+                    const double *x, double *g);
 /* The mode that holds at (t, z, zd, x) just after time t (from the signs of
  * the switching functions, and their crossing directions dir at a switch,
  * NULL away from one). */

@@ -51,7 +51,7 @@ static int roots(double t, const double *u, double *g, void *user)
 	double q[DL_MAX_DOF], qd[DL_MAX_DOF], z[3], zd[3];
 	dl_state_unpack(&c->map, t, u, q, qd);
 	dl_model_full(c->m, t, q, qd, z, zd);
-	dl_drive_roots(c->drive, t, z, zd, u + 2 * c->map.n, g);
+	dl_drive_roots(c->drive, &c->mode, t, z, zd, u + 2 * c->map.n, g);
 	return 0;
 }
 
@@ -63,6 +63,9 @@ static void set_mode(rhs_ctx *c, double t, const double *u, const int *dir)
 	dl_model_full(c->m, t, q, qd, z, zd);
 	dl_drive_mode_at(c->drive, t, z, zd, u + 2 * c->map.n, dir, &c->mode);
 }
+
+/* A switch this close to the next sample time (relative) is taken as on it. */
+#define SWITCH_AT_SAMPLE 1e-13
 
 /* Advance to tout through every switch of the drive on the way: at each,
  * the mode changes and the integrator restarts (its history belongs to the
@@ -78,6 +81,10 @@ static int advance(dl_integ *I, rhs_ctx *c, int nroots, double tout, double *u, 
 		(*nswitch)++;
 		if ((code = dl_integ_reinit(I, tr, u, e)) != DL_OK)
 			return code;
+		/* a switch on the sample time itself: the state there is the sample
+		 * (the integrator cannot start a step of a few ulp) */
+		if (tout - tr <= SWITCH_AT_SAMPLE * fmax(1, fabs(tout)))
+			return DL_OK;
 	}
 	return code;
 }
