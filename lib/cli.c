@@ -62,13 +62,28 @@ int dl_cli_long(const char *name, const char *arg, long lo, long hi, long *v, dl
 	return 0;
 }
 
-int dl_cli_digits(const char *arg, int *digits, dl_err *e)
+int dl_cli_int(const char *name, const char *arg, int lo, int hi, int *v, dl_err *e)
 {
 	long l;
-	if (dl_cli_long("digits", arg, 1, 17, &l, e) != 0)
+	if (dl_cli_long(name, arg, lo, hi, &l, e) != 0)
 		return -1;
-	*digits = (int)l;
+	*v = (int)l;
 	return 0;
+}
+
+int dl_cli_digits(const char *arg, int *digits, dl_err *e) { return dl_cli_int("digits", arg, 1, 17, digits, e); }
+
+int dl_cli_choice(const char *name, const char *arg, const char *const *choices, int *v, dl_err *e)
+{
+	char want[256] = "";
+	int n = 0;
+	for (; choices[n]; n++)
+		if (strcmp(arg, choices[n]) == 0)
+			return *v = n, 0;
+	for (int i = 0; i < n; i++)
+		snprintf(want + strlen(want), sizeof want - strlen(want), "%s%s", i == 0 ? "" : i < n - 1 ? ", " : " or ",
+		         choices[i]);
+	return dl_err_set(e, DL_EUSAGE, "--%s %s: want %s", name, arg, want), -1;
 }
 
 void dl_cli_usage(const char *fmt, ...)

@@ -46,8 +46,13 @@ int dl_cli_positive(const char *name, const char *arg, double *v, int strict, dl
 int dl_cli_range(const char *name, const char *arg, double lo, double hi, double *v, dl_err *e);
 /* A decimal integer in [lo, hi]. */
 int dl_cli_long(const char *name, const char *arg, long lo, long hi, long *v, dl_err *e);
+/* The same into an int (lo, hi within int's range). */
+int dl_cli_int(const char *name, const char *arg, int lo, int hi, int *v, dl_err *e);
 /* --digits: significant digits 1..17 of the output. */
 int dl_cli_digits(const char *arg, int *digits, dl_err *e);
+/* One of the words of choices (NULL-terminated): *v its index, or -1 with
+ * e saying "--name arg: want a, b or c". */
+int dl_cli_choice(const char *name, const char *arg, const char *const *choices, int *v, dl_err *e);
 
 /* The options every tool has, for its getopt_long table. */
 #define DL_OPT_VERSION 0x7600

@@ -12,6 +12,7 @@
  *    omega/2 (the branch rule must find it).
  *  - Fourier form of a trigonometric polynomial exact; stream round trip.
  */
+#include "cli.h"
 #include "floquet.h"
 
 #include <complex.h>
@@ -231,6 +232,7 @@ static void fourier_exact(void)
 
 int main(void)
 {
+	dl_init();
 	mathieu_boundaries();
 	liouville();
 	constant_coefficients();
