@@ -49,11 +49,13 @@ static int accel_jac(const shoot *s, const double *q, const double *qd, double *
 	int n = s->n, ipiv[DL_MAX_DOF];
 	double Jq[DL_MAX_DOF * DL_MAX_DOF], Jqd[DL_MAX_DOF * DL_MAX_DOF], M[DL_MAX_DOF * DL_MAX_DOF], r[DL_MAX_DOF];
 	double A[DL_MAX_DOF * DL_MAX_DOF], X[DL_MAX_DOF * NP];
-	if (dl_model_accel(s->m, 0, q, qd, s->Tm, qdd, NULL) != 0)
+	double Tin = s->Tm - s->opts->c_in * qd[0];  /* the drive's torque on the input */
+	if (dl_model_accel(s->m, 0, q, qd, Tin, qdd, NULL) != 0)
 		return -1;
 	if (!Aq)
 		return 0;
-	dl_model_residual(s->m, 0, q, qd, qdd, s->Tm, r, Jq, Jqd, M);
+	dl_model_residual(s->m, 0, q, qd, qdd, Tin, r, Jq, Jqd, M);
+	Jqd[0] += s->opts->c_in;  /* r_phi holds -Tin = -Tm + c_in dphi */
 	/* M X = [-Jq | -Jqd | e_phi], column-major for LAPACK */
 	for (int i = 0; i < n; i++) {
 		for (int j = 0; j < n; j++) {
@@ -204,7 +206,7 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 		s.scale[n + i] = opts->angle_scale * 2 * Omega;
 	}
 	s.scale[n] = Omega;  /* input speed */
-	s.tscale = 1 + fabs(m->p.Dg * Omega - m->p.TLc);
+	s.tscale = 1 + fabs((m->p.Dg + opts->c_in) * Omega - m->p.TLc);
 	fp.s = &s;
 	fp.T = M_PI / Omega;
 
@@ -220,7 +222,7 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 	gsl_vector_set_zero(x);
 	gsl_vector_set(x, n - 1, Omega / s.scale[n]);           /* phid(0) */
 	gsl_vector_set(x, n - 2, m->p.twist0 / s.scale[n - 1]); /* twist(0), the last coordinate */
-	gsl_vector_set(x, N - 1, (m->p.Dg * Omega - m->p.TLc) / s.tscale);
+	gsl_vector_set(x, N - 1, ((m->p.Dg + opts->c_in) * Omega - m->p.TLc) / s.tscale);
 	if (guess && guess->q && guess->n == n) {
 		/* continuation: the neighbour's initial state, rates scaled by the
 		 * speed ratio, and its torque */
@@ -367,6 +369,7 @@ int dl_orbit_multipliers(const dl_orbit *o, double _Complex *mu, double *speed_m
 
 typedef struct {
 	const dl_model *m;
+	const dl_orbit_opts *opts;
 	dl_err *e;
 	int failed;
 } peak_ctx;
@@ -375,7 +378,7 @@ static double neg_torque(double W, void *user)
 {
 	peak_ctx *p = user;
 	dl_orbit o;
-	if (dl_orbit_find(p->m, W, DL_ORBIT_MIN_SAMPLES, &o, p->e) != DL_OK) {
+	if (dl_orbit_find_from(p->m, W, DL_ORBIT_MIN_SAMPLES, NULL, p->opts, &o, p->e) != DL_OK) {
 		p->failed = 1;
 		return GSL_NAN;
 	}
@@ -386,7 +389,13 @@ static double neg_torque(double W, void *user)
 int dl_orbit_peak_torque(const dl_model *m, double W_lo, double W_hi, int ngrid, double *Tpk, double *Wpk,
                          dl_err *e)
 {
-	peak_ctx pc = {m, e, 0};
+	return dl_orbit_peak_torque_opts(m, NULL, W_lo, W_hi, ngrid, Tpk, Wpk, e);
+}
+
+int dl_orbit_peak_torque_opts(const dl_model *m, const dl_orbit_opts *opts, double W_lo, double W_hi, int ngrid,
+                              double *Tpk, double *Wpk, dl_err *e)
+{
+	peak_ctx pc = {m, opts, e, 0};
 	double best = -HUGE_VAL, Wb = W_lo, fb = 0, fl, fr;
 	int kb = 0, code = DL_OK;
 

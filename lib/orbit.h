@@ -49,6 +49,13 @@ typedef struct dl_orbit_opts {
 	int max_iter;
 	double tol, accept;
 	double angle_scale;
+	/* The drive's own damping on the input shaft [N m s/rad], default 0:
+	 * the torque on the input is Tm - c_in dphi with Tm the constant
+	 * solved for.  A DC motor at a constant voltage V (quasi-static, eq.
+	 * 7.16) is Tm = k_t V / R_a, c_in = k_t k_b / R_a + b_m: its back-EMF
+	 * acts on the speed ripple along the orbit too, and the orbit's
+	 * multipliers are those under the motor. */
+	double c_in;
 } dl_orbit_opts;
 
 void dl_orbit_opts_default(dl_orbit_opts *o);
@@ -116,6 +123,10 @@ void dl_orbit_ltv(const dl_model *m, const dl_orbit *o, int j, double *M, double
  * crossing.  DL_ENUM when an orbit fails. */
 int dl_orbit_peak_torque(const dl_model *m, double W_lo, double W_hi, int ngrid, double *Tpk, double *Wpk,
                          dl_err *e);
+/* The same with options (NULL: the defaults; c_in > 0: the peak of the
+ * constant part Tm of a drive Tm - c_in dphi). */
+int dl_orbit_peak_torque_opts(const dl_model *m, const dl_orbit_opts *opts, double W_lo, double W_hi, int ngrid,
+                              double *Tpk, double *Wpk, dl_err *e);
 
 /* A torque-speed characteristic Treq[0..n) sampled on increasing speeds
  * W[0..n), n >= 1, against a drive torque Tm: *ipeak receives the index

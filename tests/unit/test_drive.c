@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "orbit.h"
 #include "runopt.h"
 #include "sim.h"
 #include "tap.h"
@@ -210,6 +211,50 @@ static void test_saturation(void)
 	done(&R);
 }
 
+/* The orbit under the motor: the periodic orbit at Omega with the drive
+ * torque k_t V / R_a - (k_t k_b / R_a) dphi (dl_orbit_opts.c_in) gives the
+ * voltage that holds Omega; a dc spin-up at that voltage settles there.
+ * Supercritical, delta0 = 15 deg, Omega = 100 pi rad/s (below the
+ * resonance, where the orbit is stable under the motor): the period is
+ * 10 ms, so a 100 Hz output samples one phase of the orbit and the input
+ * angle over the last second advances by exactly 100 pi.  The approach is
+ * exponential with tau = 4 s: after 80 s, e^-20 of the start; tolerance
+ * 1e-7 of Omega. */
+static void test_orbit_voltage(void)
+{
+	run R;
+	dl_orbit_opts oo;
+	dl_orbit orb;
+	dl_err e = {0};
+	const char *sets[] = {"delta0_deg=15"};
+	double W = 100 * M_PI;
+	/* a first run only to build the model and the motor as the tools do */
+	if (simulate(&R, "dc", sets, 1, 1, 0.1, 10, NULL) != 0) {
+		ok(0, "setup");
+		return;
+	}
+	const dl_drive d = R.r.drive;
+	dl_model m = R.m;
+	done(&R);
+	dl_orbit_opts_default(&oo);
+	oo.c_in = d.kt * d.kb / d.Ra + d.bm;
+	if (dl_orbit_find_from(&m, W, DL_ORBIT_MIN_SAMPLES, NULL, &oo, &orb, &e) != DL_OK) {
+		ok(0, "orbit under the motor: %s", e.msg);
+		return;
+	}
+	double V = orb.Tm * d.Ra / d.kt;
+	dl_orbit_free(&orb);
+	/* note simulate() forces delta0_deg=0 first; the later --set wins */
+	if (simulate(&R, "dc", sets, 1, V, 80, 100, NULL) != 0) {
+		ok(0, "dc run at the orbit's voltage");
+		return;
+	}
+	double wbar = (AT(&R, R.n - 1, DL_COL_PHI) - AT(&R, R.n - 101, DL_COL_PHI)) / 1.0;
+	ok(fabs(wbar - W) < 1e-7 * W, "orbit under the motor: V = %.9g V holds %g rad/s; a dc spin-up at V settles at "
+	   "%.9g rad/s (mean over the last second)", V, W, wbar);
+	done(&R);
+}
+
 int main(void)
 {
 	dl_init();
@@ -217,5 +262,6 @@ int main(void)
 	test_armature();
 	test_pid_ramp();
 	test_saturation();
+	test_orbit_voltage();
 	return done_testing();
 }
