@@ -4,7 +4,8 @@
  * Synopsis
  *   sommerfeld [--model 2dof|3dof] [-p FILE]... [--set key=value]...
  *              [--from W0] [--to W1] [--step DW] [--torque NM]
- *              [--no-compensation] [--digits N] [-o FILE]
+ *              [--no-compensation] [--drive torque|dc --voltage V]
+ *              [--digits N] [-o FILE]
  *
  * The maths (lib/orbit.h, docs/sommerfeld.md): for each mean input speed
  * Omega the periodic orbit of the nonlinear model (input angle advancing by
@@ -18,8 +19,16 @@
  * Tm_req(Omega) reaches Tm (the Sommerfeld capture); it passes when Tm
  * exceeds the peak of Tm_req below the resonance.
  *
+ * With --drive dc (the DC motor of lib/drive.h at a constant voltage,
+ * quasi-static) the orbit is the one under the motor: the input torque is
+ * k_t V / R_a - c_in dphi, c_in = k_t k_b / R_a + b_m, and its back-EMF acts
+ * on the speed ripple too.  V_req = R_a Tm_req / k_t is the voltage that
+ * holds Omega; V_line = R_a (Tm_req,torque + c_in Omega) / k_t is the torque
+ * drive's characteristic drawn under the motor line (the quasi-static
+ * estimate): both are columns, and the capture is predicted at --voltage.
+ *
  * Output columns: Omega[rad/s] Tm_req[N*m] speed_mu[1] max_abs_mu[1]
- *   stable[1] iterations[1]
+ *   stable[1] iterations[1], and with --drive dc: V_req[V] V_line[V]
  * Header: peak_Tm_req, peak_Omega, and for --torque (default 31.168, with
  * the seed's compensation Tm = T0 - T_Lc as simulate): capture_Omega (first
  * crossing, linearly interpolated) or "passes".
@@ -71,6 +80,8 @@ static void usage(FILE *f)
 	        "  --step DW               speed step [rad/s] (default 5)\n"
 	        "  --torque NM             available drive torque T0 (default 31.168, the seed's)\n"
 	        "  --no-compensation       Tm = T0 (default T0 - T_Lc, as simulate)\n"
+	        "  --drive torque|dc       the drive (default torque); dc: the orbits under the DC motor\n"
+	        "  --voltage V             dc: the supply voltage whose capture speed is predicted\n"
 	        "  --digits N              significant digits (default 17)\n"
 	        "  -o, --output FILE       write FILE instead of stdout\n"
 	        "  -h, --help, --version\n");
@@ -102,19 +113,31 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 
 static const struct option longopts[] = {
 	DL_SETUP_LONGOPTS, {"from", 1, 0, O_FROM}, {"to", 1, 0, O_TO}, {"step", 1, 0, O_STEP},
-	{"torque", 1, 0, DL_OPT_TORQUE}, {"no-compensation", 0, 0, DL_OPT_NOCOMP}, {"digits", 1, 0, O_DIGITS},
+	{"torque", 1, 0, DL_OPT_TORQUE}, {"no-compensation", 0, 0, DL_OPT_NOCOMP}, {"drive", 1, 0, DL_OPT_DRIVE},
+	{"voltage", 1, 0, DL_OPT_VOLTAGE}, {"digits", 1, 0, O_DIGITS},
 	{"output", 1, 0, 'o'}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 static const dl_cli_def cli = {"p:s:o:", longopts, usage, 0, 0, NULL, NULL};
 
-static void header(dl_writer *w, const options *o, const dl_params *par, const dl_model *m, double Tm)
+static void header(dl_writer *w, const options *o, const dl_params *par, const dl_model *m, double Tm, int dc)
 {
 	dl_setup_write_header(w, par, m);
-	dl_writer_meta_double(w, "torque", o->run.torque);
-	dl_writer_meta_double(w, "Tm", Tm);
+	if (dc) {
+		dl_drive_header(w, &o->run.drive);
+		dl_writer_meta_double(w, "c_in", o->run.drive.kt * o->run.drive.kb / o->run.drive.Ra + o->run.drive.bm);
+		dl_writer_comment(w, "dc: orbits under the motor, input torque Tm - c_in dphi with Tm = kt V / Ra; "
+		                     "V_req = Ra Tm_req / kt; V_line = Ra (Tm_req of the torque drive + c_in Omega) / kt");
+		dl_writer_comment(w, "Tm_req: the constant part kt V / Ra of the motor's torque that sustains the orbit");
+		dl_writer_meta_double(w, "Tm", Tm);
+	} else {
+		dl_writer_meta_double(w, "torque", o->run.torque);
+		dl_writer_meta_double(w, "Tm", Tm);
+	}
 	dl_writer_comment(w, "Tm_req: constant drive torque sustaining the periodic orbit at mean input speed Omega");
 	dl_writer_comment(w, "speed_mu: Floquet multiplier of the speed mode (< 1: stable under torque drive); "
 	                     "max_abs_mu: largest of all but the phase multiplier 1");
-	dl_writer_columns(w, "Omega[rad/s] Tm_req[N*m] speed_mu[1] max_abs_mu[1] stable[1] iterations[1]");
+	dl_writer_columns(w, dc ? "Omega[rad/s] Tm_req[N*m] speed_mu[1] max_abs_mu[1] stable[1] iterations[1] V_req[V] "
+	                          "V_line[V]"
+	                        : "Omega[rad/s] Tm_req[N*m] speed_mu[1] max_abs_mu[1] stable[1] iterations[1]");
 }
 
 /* The peak of the curve and the capture speed it predicts, in the header. */
@@ -140,18 +163,31 @@ int main(int argc, char **argv)
 	dl_model m;
 	dl_err e = {0};
 	dl_writer *w = NULL;
-	dl_orbit prev = {0};
-	int code;
+	dl_orbit prev = {0}, prevt = {0};
+	dl_orbit_opts oo;
+	int code, dc;
 	long npts;
-	double *W = NULL, *Treq = NULL, Tm;
+	double *W = NULL, *Treq = NULL, Tm, kv = 1, dmax = 0;
 
 	dl_cli_init("sommerfeld");
 	dl_runopt_default(&o.run);
 	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
 		return code == DL_CLI_DONE ? 0 : code;
-	if ((code = dl_setup_model(&o.setup, &par, &m, &e)) != DL_OK)
-		return dl_cli_exit(NULL, code, &e);
-	Tm = dl_runopt_torque(&o.run, &m);
+	if (o.run.drive_def->id != DL_DRIVE_TORQUE && o.run.drive_def->id != DL_DRIVE_DC) {
+		dl_cli_usage("--drive %s: the orbits are those of a constant torque or a constant voltage (torque, dc)",
+		             o.run.drive_def->name);
+		return DL_EUSAGE;
+	}
+	if ((code = dl_runopt_setup(&o.run, &o.setup, &par, &m, &e)) != DL_OK)
+		goto out;
+	dl_orbit_opts_default(&oo);
+	Tm = o.run.sim.Tm;
+	if ((dc = o.run.drive_def->id == DL_DRIVE_DC)) {
+		const dl_drive *d = &o.run.drive;
+		oo.c_in = d->kt * d->kb / d->Ra + d->bm;
+		kv = d->Ra / d->kt;        /* volts per newton metre of kt V / Ra */
+		Tm = d->V / kv;            /* the capture at the given voltage */
+	}
 	npts = (long)floor((o.to - o.from) / o.step * (1 + GRID_SLACK)) + 1;
 	W = malloc(npts * sizeof *W);
 	Treq = malloc(npts * sizeof *Treq);
@@ -163,26 +199,46 @@ int main(int argc, char **argv)
 		code = e.code;
 		goto out;
 	}
-	header(w, &o, &par, &m, Tm);
+	header(w, &o, &par, &m, Tm, dc);
 	for (long i = 0; i < npts; i++) {
 		dl_orbit orb;
 		double complex mu[2 * DL_MAX_DOF];
 		double smu, mmu;
 		W[i] = o.from + i * o.step;
-		if ((code = dl_orbit_find_from(&m, W[i], DL_ORBIT_MIN_SAMPLES, &prev, NULL, &orb, &e)) != DL_OK ||
+		dl_orbit orbt;
+		if ((code = dl_orbit_find_from(&m, W[i], DL_ORBIT_MIN_SAMPLES, &prev, &oo, &orb, &e)) != DL_OK ||
 		    (code = dl_orbit_multipliers(&orb, mu, &smu, &mmu, &e)) != DL_OK) {
 			dl_err_prefix(&e, "Omega = %g rad/s", W[i]);
 			goto out;
 		}
 		Treq[i] = orb.Tm;
-		double row[6] = {W[i], orb.Tm, smu, mmu, mmu < 1 + DL_ORBIT_STABLE_TOL, orb.iterations};
-		dl_writer_row(w, row, 6);
+		double row[8] = {W[i], orb.Tm, smu, mmu, mmu < 1 + DL_ORBIT_STABLE_TOL, orb.iterations, kv * orb.Tm, 0};
 		dl_orbit_free(&prev);
 		prev = orb;
+		if (dc) {  /* the torque drive's orbit, for the quasi-static estimate */
+			if ((code = dl_orbit_find_from(&m, W[i], DL_ORBIT_MIN_SAMPLES, &prevt, NULL, &orbt, &e)) != DL_OK) {
+				dl_err_prefix(&e, "Omega = %g rad/s (torque drive)", W[i]);
+				goto out;
+			}
+			row[7] = kv * (orbt.Tm + oo.c_in * W[i]);
+			dmax = fmax(dmax, fabs(row[7] - row[6]));
+			dl_orbit_free(&prevt);
+			prevt = orbt;
+		}
+		dl_writer_row(w, row, dc ? 8 : 6);
 	}
 	capture(w, W, Treq, npts, Tm);
+	if (dc) {
+		long ip = 0;
+		for (long i = 1; i < npts; i++)
+			if (Treq[i] > Treq[ip])
+				ip = i;
+		dl_writer_meta_double(w, "peak_V_req", kv * Treq[ip]);
+		dl_writer_meta_double(w, "max_abs_V_line_minus_V_req", dmax);
+	}
 out:
 	dl_orbit_free(&prev);
+	dl_orbit_free(&prevt);
 	code = dl_cli_exit(w, code, &e);
 	free(W);
 	free(Treq);
