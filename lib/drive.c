@@ -2,6 +2,7 @@
 #include "drive.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #define INF INFINITY
@@ -82,6 +83,30 @@ const dl_drive_def *dl_drive_owner(const char *key)
 	return NULL;
 }
 
+/* Where each key's value goes in dl_drive. */
+typedef struct {
+	const char *key;
+	size_t off;
+} field;
+
+static const field motor_fields[] = {
+	{"motor_kt", offsetof(dl_drive, kt)}, {"motor_kb", offsetof(dl_drive, kb)}, {"motor_Ra", offsetof(dl_drive, Ra)},
+	{"motor_La", offsetof(dl_drive, La)}, {"motor_Ka", offsetof(dl_drive, Ka)}, {"motor_J", offsetof(dl_drive, Jm)},
+	{"motor_b", offsetof(dl_drive, bm)},  {"Vmax", offsetof(dl_drive, Vmax)},
+};
+static const field pid_fields[] = {
+	{"Kp", offsetof(dl_drive, Kp)},         {"Ki", offsetof(dl_drive, Ki)},       {"Kd", offsetof(dl_drive, Kd)},
+	{"Kp2", offsetof(dl_drive, Kp2)},       {"Ki2", offsetof(dl_drive, Ki2)},     {"Kd2", offsetof(dl_drive, Kd2)},
+	{"Tmax", offsetof(dl_drive, Tmax)},     {"pid_Tf", offsetof(dl_drive, Tf)},   {"pid_fc", offsetof(dl_drive, fc)},
+	{"pid_zeta", offsetof(dl_drive, zeta)},
+};
+
+static void get(dl_drive *d, const dl_params *p, const field *f, int n)
+{
+	for (int i = 0; i < n; i++)
+		*(double *)((char *)d + f[i].off) = dl_params_get(p, f[i].key);
+}
+
 int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_model *m, double T0, double V,
                   double ref_accel, double ref_max, dl_err *e)
 {
@@ -93,14 +118,7 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 	d->ref_max = ref_max;
 	d->x = (dl_drive_layout){0, -1, -1, -1, -1};
 	if (def->motor) {
-		d->kt = dl_params_get(p, "motor_kt");
-		d->kb = dl_params_get(p, "motor_kb");
-		d->Ra = dl_params_get(p, "motor_Ra");
-		d->La = dl_params_get(p, "motor_La");
-		d->Ka = dl_params_get(p, "motor_Ka");
-		d->Jm = dl_params_get(p, "motor_J");
-		d->bm = dl_params_get(p, "motor_b");
-		d->Vmax = dl_params_get(p, "Vmax");
+		get(d, p, motor_fields, sizeof motor_fields / sizeof motor_fields[0]);
 		m->p.J[0] += d->Jm;
 		if (def->id == DL_DRIVE_DC && !(fabs(V) <= d->Vmax))
 			return dl_err_set(e, DL_EUSAGE, "--voltage %g: above the supply limit Vmax = %g V", V, d->Vmax);
@@ -108,16 +126,7 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 			d->x.ia = d->x.nx++;
 	}
 	if (def->pid) {
-		d->Kp = dl_params_get(p, "Kp");
-		d->Ki = dl_params_get(p, "Ki");
-		d->Kd = dl_params_get(p, "Kd");
-		d->Kp2 = dl_params_get(p, "Kp2");
-		d->Ki2 = dl_params_get(p, "Ki2");
-		d->Kd2 = dl_params_get(p, "Kd2");
-		d->Tmax = dl_params_get(p, "Tmax");
-		d->Tf = dl_params_get(p, "pid_Tf");
-		d->fc = dl_params_get(p, "pid_fc");
-		d->zeta = dl_params_get(p, "pid_zeta");
+		get(d, p, pid_fields, sizeof pid_fields / sizeof pid_fields[0]);
 		d->delta0 = m->p.delta0;
 		d->delta0_rate = m->p.delta0_rate;
 		if ((d->Kp2 != 0 || d->Ki2 != 0 || d->Kd2 != 0) && m->def->ndof != 3)
