@@ -5,6 +5,10 @@
 # driveline: a 200-point natural-frequency curve and a Campbell diagram
 # (wall time, shares), the driveline peer, and the pencil sizes and times
 # as H grows against a bare dggev (bench/dggev_bare).  Ratios printed.  Not a test.
+# Floquet in the library, both schemes (gauss, the default, and cvode, the
+# reference): bench/floquet_time (FT), median of REPS calls of
+# dl_floquet_compute (monodromy, eig, modes, Liouville; the monodromy alone
+# in parentheses) against the peer's mean solve_ivp + eigvals.
 set -eu
 BIN=${1:-build/bin}
 top=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,6 +24,16 @@ integ=$(sed -n 's/^# time: integration \([^ ]*\) s.*/\1/p' "$tmp/fl")
 peer=$(sed -n 's/^peer_monodromy_s //p' "$tmp/peer")
 printf 'floquet (process, per run)   %.4g s   in-library integration %s s   peer %s s   ratio (process) %.1f   ratio (library) %.1f\n' \
 	"$ours" "$integ" "$peer" "$(echo "$peer / $ours" | bc -l)" "$(echo "$peer / $integ" | bc -l)"
+FT=${FT:-build/bench/floquet_time}
+# library(NAME FILE PEER_S): one line per scheme, then the schemes' agreement
+library() {
+	"$FT" "$2" 200 >"$tmp/ft"
+	awk -v name="$1" -v peer="$3" 'NF == 7 {
+		printf "%s floquet %-5s %4d steps  per call %.3g ms (monodromy %.3g ms, best %.3g)  peer %.3g ms  ratio %.1f (monodromy alone %.1f)\n",
+		       name, $1, $2, 1e3 * $4, 1e3 * $6, 1e3 * $7, 1e3 * peer, peer / $4, peer / $6 }
+	NF == 2 { printf "%s gauss against cvode: max |df| %.3g Hz, max |dmu| %.3g\n", name, $1, $2 }' "$tmp/ft"
+}
+library mathieu "$tmp/f.ltv" "$peer"
 echo "H pencil build_s dggev_s tool_s peer_s ratio_dggev"
 for H in 4 16 64; do
 	t0=$(date +%s.%N)
@@ -76,6 +90,17 @@ peer=$(sed -n 's/^peer_drive_monodromy_s //p' "$tmp/dpeer")
 printf 'driveline floquet (process) %.4g s  in-library integration %s s  peer %s s  ratio (process) %.1f  ratio (library) %.1f  peer max|mu| %s, ours %s\n' \
 	"$ours" "$integ" "$peer" "$(echo "$peer / $ours" | bc -l)" "$(echo "$peer / $integ" | bc -l)" \
 	"$(sed -n 's/^peer_drive_max_abs_mu //p' "$tmp/dpeer")" "$(sed -n 's/^# max_abs_mu = //p' "$tmp/dfl")"
+library driveline "$tmp/d.ltv" "$peer"
+# the 200-point curve in one process (natfreq, Fourier order 16), each scheme
+for s in gauss cvode; do
+	t0=$(date +%s.%N)
+	"$BIN/natfreq" -p "$par" --sweep delta0 --from 0 --to 45 --points 200 --omega 300 --scheme $s -o "$tmp/nf-$s"
+	t1=$(date +%s.%N)
+	printf 'natfreq curve %-5s 200 points  wall %.3g s  %s\n' $s "$(echo "$t1 - $t0" | bc -l)" \
+		"$(sed -n 's/^# time per point: //p' "$tmp/nf-$s")"
+done
+paste "$tmp/nf-gauss" "$tmp/nf-cvode" | awk '!/^#/ && NF { d = $5 - $12; d = d < 0 ? -d : d; if (d > m) m = d }
+	END { printf "natfreq curve gauss against cvode: max |df| %.3g Hz\n", m }'
 echo "driveline Hill: H np bare_dggev_s eig_pencil_s hill_compute_s pencil/bare hill/bare peer_s ratio(peer/hill)"
 for H in 2 4 8 16; do
 	r=$("${DGGEV:-build/bench/dggev_bare}" "$tmp/d.ltv" $H 5)

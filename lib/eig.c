@@ -169,10 +169,14 @@ out:
 	return code;
 }
 
-int dl_eig_det(int n, const double *A, double *det, dl_err *e)
+/* log|det A| and the sign of det A from one LU (dgetrf) of a copy of A:
+ * log|det| = sum log|u_ii|, never a product that under- or overflows.  An
+ * exactly singular A gives *sign = 0 and *logabs = -INFINITY. */
+int dl_eig_logdet(int n, const double *A, double *logabs, int *sign, dl_err *e)
 {
 	lapack_int N = n, info = 0, *ipiv;
-	double *a, d = 1;
+	double *a, l = 0;
+	int s = 1;
 
 	a = malloc((size_t)n * n * sizeof *a);
 	ipiv = malloc((size_t)n * sizeof *ipiv);
@@ -188,12 +192,30 @@ int dl_eig_det(int n, const double *A, double *det, dl_err *e)
 		free(ipiv);
 		return dl_err_set(e, DL_ENUM, "dgetrf: argument %d is invalid (a bug in eig.c)", (int)-info);
 	}
-	for (int i = 0; i < n; i++)
-		d *= (ipiv[i] != i + 1 ? -1 : 1) * a[i + (long)i * n];
-	*det = d;
+	for (int i = 0; i < n; i++) {
+		double u = a[i + (long)i * n];
+		if (ipiv[i] != i + 1)
+			s = -s;
+		if (u < 0)
+			s = -s;
+		if (u == 0)
+			s = 0;
+		l += log(fabs(u));
+	}
+	*logabs = s ? l : -INFINITY;
+	*sign = s;
 	free(a);
 	free(ipiv);
 	return DL_OK;
+}
+
+int dl_eig_det(int n, const double *A, double *det, dl_err *e)
+{
+	double l;
+	int s, code = dl_eig_logdet(n, A, &l, &s, e);
+	if (code == DL_OK)
+		*det = s * exp(l);
+	return code;
 }
 
 int dl_eig_solve(int n, int nrhs, double *A, double *B, int *ipiv)

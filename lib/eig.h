@@ -13,6 +13,7 @@
  *   dl_eig_pencil   A v = lambda B v            dggev, right vectors;
  *                   lambda = alpha / beta only when beta is not ~0
  *   dl_eig_det      det A                       dgetrf
+ *   dl_eig_logdet   log|det A| and its sign     dgetrf (no under/overflow)
  *   dl_eig_solve    A X = B in place            dgetrf + dgetrs, no malloc
  *
  * Infinite eigenvalues of a pencil: LAPACK returns (alpha, beta) with beta
@@ -46,6 +47,12 @@ int dl_eig_pencil(int n, const double *A, const double *B, double _Complex *lamb
 /* Determinant of A (n x n, not modified) by LU with partial pivoting.
  * Returns DL_OK (det 0 for an exactly singular A) or DL_ENOMEM. */
 int dl_eig_det(int n, const double *A, double *det, dl_err *e);
+
+/* log|det A| and sign (+1, -1; 0 with -INFINITY for an exactly singular A)
+ * from the same LU: sum of log|u_ii|, for determinants outside the range
+ * of a double (monodromies of strongly damped systems).  DL_OK or
+ * DL_ENOMEM. */
+int dl_eig_logdet(int n, const double *A, double *logabs, int *sign, dl_err *e);
 
 /* Solve A X = B for X: A n x n overwritten by its LU factors, B n x nrhs
  * (leading dimension n) overwritten by X, ipiv n ints of scratch.  For the

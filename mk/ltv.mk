@@ -1,10 +1,11 @@
 # mk/ltv.mk: the periodic linear model, Floquet and harmonic balance
 # (issue 4).  make bench-ltv runs bench/floquet_bench.sh (not a test) with
-# bench/dggev_bare, the bare-LAPACK peer of lib/eig.c.
+# bench/dggev_bare, the bare-LAPACK peer of lib/eig.c, and
+# bench/floquet_time, dl_floquet_compute timed in the library.
 bench: bench-ltv
-$(BUILD)/bench/dggev_bare: bench/dggev_bare.c $(LIBDL)
+$(BUILD)/bench/dggev_bare $(BUILD)/bench/floquet_time: $(BUILD)/bench/%: bench/%.c $(LIBDL)
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS_ALL) $(CFLAGS_ALL) $< $(LIBDL) $(LDLIBS_ALL) -o $@
-bench-ltv: all $(BUILD)/bench/dggev_bare
-	DGGEV=$(BUILD)/bench/dggev_bare bench/floquet_bench.sh $(BUILD)/bin | tee out/bench-ltv.txt
+bench-ltv: all $(BUILD)/bench/dggev_bare $(BUILD)/bench/floquet_time
+	DGGEV=$(BUILD)/bench/dggev_bare FT=$(BUILD)/bench/floquet_time bench/floquet_bench.sh $(BUILD)/bin | tee out/bench-ltv.txt
 .PHONY: bench-ltv

@@ -2,14 +2,17 @@
  * periodic linear system, with the consistency checks theory gives.
  *
  * Synopsis
- *   floquet [--method cvode-adams|cvode-bdf|arkode-erk] [--rtol R] [--atol A]
+ *   floquet [--scheme gauss|cvode] [--method cvode-adams|cvode-bdf|arkode-erk]
+ *           [--rtol R] [--atol A]
  *           [--max-steps N] [--mode-samples N] [--fixed MU]...
  *           [--digits N] [-o FILE] [FILE]
  *
  * The maths (docs/floquet.md, lib/floquet.h)
  *   s = (x, x'), s' = A(t) s, A = [0 I; -M^-1 K  -M^-1 C], period T = 2 pi/w.
- *   Monodromy Phi(T): Phi' = A Phi, Phi(0) = I, all 2n columns in one ODE
- *   of size (2n)^2, stopped exactly at T.  Multipliers mu = eig Phi(T)
+ *   Monodromy Phi(T): Phi' = A Phi, Phi(0) = I, all 2n columns together, by
+ *   Gauss-Legendre collocation (order 6, steps doubled until the estimated
+ *   error is below rtol) or by CVODE (--scheme cvode, the reference), stopped
+ *   exactly at T.  Multipliers mu = eig Phi(T)
  *   (LAPACK dgeev); exponents lambda = Log(mu)/T + i k w on the branch k
  *   whose Floquet mode's periodic part is dominated by its mean (column
  *   'dominance': that harmonic's energy share, 1 = pure); f_hz = Im lambda /
@@ -59,9 +62,11 @@ static void usage(FILE *f)
 	fprintf(f,
 	        "usage: %s [options] [FILE]\n"
 	        "Floquet multipliers, exponents and natural frequencies of a periodic linear system.\n\n"
-	        "  --method NAME           cvode-adams (default), cvode-bdf, arkode-erk\n"
-	        "  --rtol R, --atol A      integrator tolerances (default 1e-13, 1e-15)\n"
-	        "  --max-steps N           steps allowed between two mode samples\n"
+	        "  --scheme NAME           gauss (default: Gauss-Legendre, order 6) or cvode (the reference)\n"
+	        "  --method NAME           cvode-adams (default), cvode-bdf, arkode-erk (implies --scheme cvode)\n"
+	        "  --rtol R, --atol A      cvode's tolerances (default 1e-13, 1e-15); gauss: R bounds the\n"
+	        "                          estimated relative error of Phi(T) (default 1e-12)\n"
+	        "  --max-steps N           steps allowed between two mode samples (gauss: per period)\n"
 	        "  --mode-samples N        samples of each mode's periodic part (power of 2, default 64)\n"
 	        "  --fixed MU              a multiplier theory fixes: report its drift (repeatable;\n"
 	        "                          the input's fixed_multipliers header adds to these)\n"
@@ -74,12 +79,13 @@ static void usage(FILE *f)
 	        prog, prog);
 }
 
-enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS, O_VERSION };
+enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS, O_VERSION, O_SCHEME };
 
 static int parse(int argc, char **argv, options *o)
 {
 	static const struct option lo[] = {
-		{"method", required_argument, 0, O_METHOD},   {"rtol", required_argument, 0, O_RTOL},
+		{"scheme", required_argument, 0, O_SCHEME},   {"method", required_argument, 0, O_METHOD},
+		{"rtol", required_argument, 0, O_RTOL},
 		{"atol", required_argument, 0, O_ATOL},       {"max-steps", required_argument, 0, O_MAXSTEPS},
 		{"mode-samples", required_argument, 0, O_MODES}, {"fixed", required_argument, 0, O_FIXED},
 		{"digits", required_argument, 0, O_DIGITS},   {"output", required_argument, 0, 'o'},
@@ -95,9 +101,14 @@ static int parse(int argc, char **argv, options *o)
 	opterr = 0;
 	while ((c = getopt_long(argc, argv, ":o:h", lo, NULL)) != -1) {
 		switch (c) {
+		case O_SCHEME:
+			if (dl_floquet_scheme_parse(optarg, &o->fo.scheme) != 0)
+				fprintf(stderr, "%s: --scheme %s: want gauss or cvode\n", prog, optarg), bad = 1;
+			break;
 		case O_METHOD:
 			if (dl_integ_method_parse(optarg, &o->fo.method) != 0)
 				fprintf(stderr, "%s: --method %s: want cvode-adams, cvode-bdf or arkode-erk\n", prog, optarg), bad = 1;
+			o->fo.scheme = DL_FLOQ_CVODE;
 			break;
 		case O_RTOL:
 		case O_ATOL:
@@ -105,7 +116,7 @@ static int parse(int argc, char **argv, options *o)
 				fprintf(stderr, "%s: --%s %s: want a tolerance in (0, 1)\n", prog, c == O_RTOL ? "rtol" : "atol",
 				        optarg), bad = 1;
 			else
-				*(c == O_RTOL ? &o->fo.rtol : &o->fo.atol) = d;
+				*(c == O_RTOL ? &o->fo.rtol : &o->fo.atol) = d, o->fo.tol = c == O_RTOL ? d : o->fo.tol;
 			break;
 		case O_MAXSTEPS:
 			if (dl_parse_long(optarg, &l) != 0 || l < 1)
@@ -201,7 +212,7 @@ int main(int argc, char **argv)
 	if ((code = dl_floquet_compute(&L, &o.fo, &F, &e)) != DL_OK) {
 		dl_err_prefix(&e, "%s: monodromy over T = %.9g s", dl_reader_name(L.hdr), F.T);
 		if (code == DL_ENUM)
-			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg), " (try --method cvode-bdf or a looser --rtol)");
+			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg), " (try --method cvode-bdf, --scheme gauss or a looser --rtol)");
 		goto out;
 	}
 	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
@@ -210,18 +221,25 @@ int main(int argc, char **argv)
 	}
 	dl_writer_meta_from(w, L.hdr, "in.");
 	dl_writer_meta(w, "in.file", "%s", dl_reader_name(L.hdr));
-	dl_writer_meta(w, "method", "%s", dl_integ_method_name(o.fo.method));
-	dl_writer_meta_double(w, "rtol", o.fo.rtol);
-	dl_writer_meta_double(w, "atol", o.fo.atol);
+	dl_writer_meta(w, "scheme", "%s", dl_floquet_scheme_name(o.fo.scheme));
+	if (o.fo.scheme == DL_FLOQ_CVODE) {
+		dl_writer_meta(w, "method", "%s", dl_integ_method_name(o.fo.method));
+		dl_writer_meta_double(w, "rtol", o.fo.rtol);
+		dl_writer_meta_double(w, "atol", o.fo.atol);
+	} else
+		dl_writer_meta_double(w, "rtol", o.fo.tol);
 	dl_writer_meta(w, "mode_samples", "%d", o.fo.nsamp);
 	dl_writer_meta(w, "ndof", "%d", F.n);
 	dl_writer_meta_double(w, "omega", F.omega);
 	dl_writer_meta_double(w, "period", F.T);
 	dl_writer_meta(w, "integrator_steps", "%ld", F.stats.steps);
 	dl_writer_meta(w, "integrator_rhs_evals", "%ld", F.stats.rhs_evals);
-	dl_writer_comment(w, "Liouville: det Phi(T) against exp(int_0^T tr A dt)");
+	dl_writer_comment(w, "Liouville: log|det Phi(T)| against int_0^T tr A dt (lib/floquet.h)");
 	dl_writer_meta_double(w, "liouville_det", F.det);
 	dl_writer_meta_double(w, "liouville_exp_int_trA", exp(F.trA_int));
+	dl_writer_meta_double(w, "liouville_log_abs_det", F.log_det);
+	dl_writer_meta_double(w, "liouville_int_trA", F.trA_int);
+	dl_writer_meta(w, "liouville_unresolved", "%d", F.liouville_unresolved);
 	dl_writer_meta_double(w, "liouville_rel_residual", F.liouville_rel);
 	for (int i = 0; i < nfixed; i++) {
 		int j = dl_floquet_nearest(&F, fixed[i]);
@@ -231,8 +249,7 @@ int main(int argc, char **argv)
 		snprintf(k, sizeof k, "fixed_mu_%d_drift", i + 1);
 		dl_writer_meta_double(w, k, cabs(F.mu[j] - fixed[i]));
 	}
-	/* |mu| = 1 within what the Liouville residual says we can resolve */
-	tolmu = fmax(10 * F.liouville_rel, 100 * o.fo.rtol);
+	tolmu = F.mu_tol;   /* |mu| = 1 within what the Liouville residual says we can resolve */
 	dl_writer_meta_double(w, "max_abs_mu", F.max_abs_mu);
 	dl_writer_meta_double(w, "stability_margin", 1 - F.max_abs_mu);
 	dl_writer_meta_double(w, "marginal_tolerance", tolmu);

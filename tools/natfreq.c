@@ -6,7 +6,8 @@
  *   natfreq [--model 2dof|3dof] [-p FILE]... [--set key=value]...
  *           --sweep delta0|omega --from A --to B [--points N]
  *           [--omega W] [--about steady|orbit] [--samples N]
- *           [--solver floquet|hill] [-H N] [--mode-samples N] [--rtol R]
+ *           [--solver floquet|hill] [-H N] [--mode-samples N]
+ *           [--scheme gauss|cvode] [--rtol R]
  *           [--digits N] [--progress] [-o FILE]
  *
  * The maths: at each point the system of linearize (steady spin q0 =
@@ -76,7 +77,9 @@ static void usage(FILE *f)
 	        "  --solver floquet|hill   monodromy (default) or Hill's method\n"
 	        "  -H N                    Hill's highest harmonic (default 8)\n"
 	        "  --mode-samples N        Floquet mode samples, power of 2 (default: 64, more at low speed)\n"
-	        "  --rtol R                Floquet integrator tolerance (default 1e-13)\n"
+	        "  --scheme gauss|cvode    Floquet monodromy: Gauss-Legendre (default) or CVODE (the reference)\n"
+	        "  --rtol R                Floquet tolerance (gauss: estimated error of Phi(T), default 1e-12;\n"
+	        "                          cvode: rtol, default 1e-13)\n"
 	        "  --digits N              significant digits (default 17)\n"
 	        "  --progress              progress on stderr\n"
 	        "  -o, --output FILE       write FILE instead of stdout\n"
@@ -85,7 +88,7 @@ static void usage(FILE *f)
 }
 
 enum { O_FIRST = 256, O_ORDER, O_SWEEP, O_FROM, O_TO, O_POINTS, O_OMEGA, O_ABOUT, O_SAMPLES, O_SOLVER, O_MSAMP, O_RTOL,
-       O_DIGITS, O_PROGRESS, O_VERSION };
+       O_DIGITS, O_PROGRESS, O_VERSION, O_SCHEME };
 
 static int parse(int argc, char **argv, options *o)
 {
@@ -93,7 +96,7 @@ static int parse(int argc, char **argv, options *o)
 		DL_SETUP_LONGOPTS, {"sweep", 1, 0, O_SWEEP}, {"from", 1, 0, O_FROM}, {"to", 1, 0, O_TO},
 		{"points", 1, 0, O_POINTS}, {"omega", 1, 0, O_OMEGA}, {"about", 1, 0, O_ABOUT},
 		{"samples", 1, 0, O_SAMPLES}, {"order", 1, 0, O_ORDER}, {"solver", 1, 0, O_SOLVER}, {"mode-samples", 1, 0, O_MSAMP},
-		{"rtol", 1, 0, O_RTOL}, {"digits", 1, 0, O_DIGITS}, {"progress", 0, 0, O_PROGRESS},
+		{"rtol", 1, 0, O_RTOL}, {"scheme", 1, 0, O_SCHEME}, {"digits", 1, 0, O_DIGITS}, {"progress", 0, 0, O_PROGRESS},
 		{"output", 1, 0, 'o'}, {"help", 0, 0, 'h'}, {"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
 	int c, bad = 0, have_from = 0, have_to = 0;
 	long l;
@@ -183,6 +186,11 @@ static int parse(int argc, char **argv, options *o)
 		case O_RTOL:
 			if (dl_parse_double(optarg, &o->fo.rtol) != 0 || !(o->fo.rtol >= 1e-15 && o->fo.rtol < 1e-3))
 				fprintf(stderr, "%s: --rtol %s: want 1e-15 .. 1e-3\n", prog, optarg), bad++;
+			o->fo.tol = o->fo.rtol;
+			break;
+		case O_SCHEME:
+			if (dl_floquet_scheme_parse(optarg, &o->fo.scheme) != 0)
+				fprintf(stderr, "%s: --scheme %s: want gauss or cvode\n", prog, optarg), bad++;
 			break;
 		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
 		case O_PROGRESS: o->progress = 1; break;
@@ -216,16 +224,6 @@ static double now(void)
 	return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-/* Floquet mode samples resolving harmonics up to 200 Hz at speed W: the
- * branch rule sees |k| < nsamp/2 of 2 W (as scripts/ch4-sweep). */
-static int mode_samples(double W)
-{
-	int ns = 64;
-	while (ns * W < 2513 && ns < 1 << 16)
-		ns *= 2;
-	return ns;
-}
-
 int main(int argc, char **argv)
 {
 	options o;
@@ -257,8 +255,10 @@ int main(int argc, char **argv)
 	dl_writer_meta(w, "solver", "%s", o.hill ? "hill" : "floquet");
 	if (o.hill)
 		dl_writer_meta(w, "harmonics", "%d", o.H);
-	else
-		dl_writer_meta_double(w, "rtol", o.fo.rtol);
+	else {
+		dl_writer_meta(w, "scheme", "%s", dl_floquet_scheme_name(o.fo.scheme));
+		dl_writer_meta_double(w, "rtol", o.fo.scheme == DL_FLOQ_CVODE ? o.fo.rtol : o.fo.tol);
+	}
 	dl_writer_meta(w, "samples", "%ld", o.samples);
 	dl_writer_meta(w, "order", "%d", o.order < 0 ? (int)(o.samples / 2) : o.order);
 	dl_writer_columns(w, "delta0_deg[deg] Omega[rad/s] re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] abs_mu[1] weight[1]");
@@ -296,7 +296,7 @@ int main(int argc, char **argv)
 			dl_floquet F;
 			dl_floquet_opts fo = o.fo;
 			if (fo.nsamp == 0)
-				fo.nsamp = mode_samples(W);
+				fo.nsamp = dl_floquet_mode_samples(L.omega, DL_FLOQUET_F_MAX_HZ);
 			code = dl_floquet_compute(&L, &fo, &F, &e);
 			t_integ += F.secs_integ;
 			t_eig += F.secs_eig;

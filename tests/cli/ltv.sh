@@ -27,6 +27,23 @@ near "$m1" 1.8357662617 1e-8 && near "$m2" "$m1" 1e-11 && near "$m3" "$m1" 1e-11
 t_ok $? "inside the tongue: max |mu| = $m1, same from all three inputs"
 near "$(meta "$T_TMP/fl1" liouville_rel_residual)" 0 1e-10; t_ok $? "Liouville residual in the header"
 [ "$(meta "$T_TMP/fl1" stable)" = no ]; t_ok $? "stable = no"
+# the two monodromy schemes: gauss (default) and the cvode reference
+[ "$(meta "$T_TMP/fl1" scheme)" = gauss ]; t_ok $? "scheme = gauss by default"
+"$B/floquet" --scheme cvode "$T_TMP/f.ltv" >"$T_TMP/fl4"; t_ok $? "floquet --scheme cvode"
+"$B/floquet" --method cvode-bdf "$T_TMP/f.ltv" >"$T_TMP/fl5"; t_ok $? "floquet --method cvode-bdf"
+[ "$(meta "$T_TMP/fl4" scheme)" = cvode ] && [ "$(meta "$T_TMP/fl5" scheme)" = cvode ] && [ "$(meta "$T_TMP/fl5" method)" = cvode-bdf ]
+t_ok $? "--method implies the cvode scheme, both in the header"
+t_col "$T_TMP/fl1" f_hz >"$T_TMP/fg"; t_col "$T_TMP/fl4" f_hz >"$T_TMP/fc"
+paste "$T_TMP/fg" "$T_TMP/fc" | awk '{ n++; d = $1 - $2; if (d < 0) d = -d; if (d > 1e-9) bad = 1 } END { exit bad || n != 2 }'
+t_ok $? "gauss and cvode frequencies agree to 1e-9 Hz"
+t_run "unknown scheme: exit 2" 2 "--scheme rk4: want gauss or cvode" "$B/floquet" --scheme rk4 "$T_TMP/f.ltv"
+# issue 10, fault G: y'' + 1000 y' + y = 0 is stable (det Phi = e^{-3142} underflows)
+printf '# ltv = fourier\n# ndof = 1\n# omega = 2\n# columns: k Mc_1_1 Cc_1_1 Kc_1_1\n0 1 1000 1\n' >"$T_TMP/damped.ltv"
+for s in gauss cvode; do
+	"$B/floquet" --scheme $s "$T_TMP/damped.ltv" >"$T_TMP/dmp"
+	[ "$(meta "$T_TMP/dmp" stable)" = yes ] && [ "$(meta "$T_TMP/dmp" liouville_unresolved)" = 1 ]
+	t_ok $? "$s: strongly damped y'' + 1000 y' + y: stable = yes, not marginal"
+done
 
 # harmonic-balance: same columns, agreement with floquet
 "$B/harmonic-balance" -H 8 "$T_TMP/f.ltv" >"$T_TMP/hb"; t_ok $? "harmonic-balance -H 8"

@@ -23,6 +23,13 @@ t_ok $? "Hill H = 8: torsional 127.20 Hz at 300 rad/s, 15 deg"
 "$N" -p "$P/supercritical.par" --sweep omega --from 347 --to 347 --points 1 --set delta0_deg=15 --about orbit >"$T_TMP/o"
 awk '!/^#/ && NF { d = $6 - 1; if (d < 0) d = -d; if (d < m || m == "") m = d } END { exit !(m < 1e-8) }' "$T_TMP/o"
 t_ok $? "about the orbit one multiplier is 1 to 1e-8"
+for s in gauss cvode; do
+	"$N" -p "$P/subcritical.par" --sweep omega --from 40 --to 600 --points 3 --scheme $s | grep -v '^#' >"$T_TMP/s-$s"
+done
+paste "$T_TMP/s-gauss" "$T_TMP/s-cvode" | awk 'NF { n++; d = $5 - $12; if (d < 0) d = -d; if (d > 1e-6) bad = 1 }
+	END { exit bad || n != 18 }'
+t_ok $? "--scheme gauss and cvode: frequencies agree to 1e-6 Hz (subcritical, 40..600 rad/s)"
+t_run "bad scheme" 2 "--scheme x: want gauss or cvode" "$N" --sweep delta0 --from 0 --to 1 --scheme x
 t_run "sweep required" 2 "--sweep, --from and --to are required" "$N"
 t_run "bad sweep" 2 "--sweep x: want delta0 or omega" "$N" --sweep x --from 0 --to 1
 t_run "delta0 range" 2 "delta0 must stay within [0, 90) deg" "$N" --sweep delta0 --from 0 --to 95
