@@ -6,34 +6,37 @@
 # (wall time, shares), the driveline peer, and the pencil sizes and times
 # as H grows against a bare dggev (bench/dggev_bare).  Ratios printed.  Not a test.
 # Floquet in the library, both schemes (gauss, the default, and cvode, the
-# reference): bench/floquet_time (FT), median of REPS calls of
-# dl_floquet_compute (monodromy, eig, modes, Liouville; the monodromy alone
-# in parentheses) against the peer's mean solve_ivp + eigvals.
+# reference): bench/floquet_time (FT), 200 calls of dl_floquet_compute
+# (monodromy, eig, modes, Liouville; the monodromy alone in parentheses),
+# median against the peer's mean solve_ivp + eigvals, and best against best
+# (less sensitive to other work on a shared machine).
 set -eu
 BIN=${1:-build/bin}
 top=$(cd "$(dirname "$0")/.." && pwd)
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+calc() { awk "BEGIN { printf \"%.10g\", $1 }"; }   # arithmetic on %g numbers (bc takes no 1e-5)
 "$BIN/linearize" --model mathieu --set a=4.5 --set q=1 --set c=0.1 | "$BIN/fourier-approx" -n 1 >"$tmp/f.ltv"
 reps=20
 t0=$(date +%s.%N)
 i=0; while [ $i -lt $reps ]; do "$BIN/floquet" "$tmp/f.ltv" >"$tmp/fl"; i=$((i + 1)); done
 t1=$(date +%s.%N)
-ours=$(echo "($t1 - $t0) / $reps" | bc -l)
+ours=$(calc "($t1 - $t0) / $reps")
 integ=$(sed -n 's/^# time: integration \([^ ]*\) s.*/\1/p' "$tmp/fl")
 /usr/bin/python3 "$top/bench/floquet_peer.py" 5 >"$tmp/peer"
 peer=$(sed -n 's/^peer_monodromy_s //p' "$tmp/peer")
 printf 'floquet (process, per run)   %.4g s   in-library integration %s s   peer %s s   ratio (process) %.1f   ratio (library) %.1f\n' \
-	"$ours" "$integ" "$peer" "$(echo "$peer / $ours" | bc -l)" "$(echo "$peer / $integ" | bc -l)"
+	"$ours" "$integ" "$peer" "$(calc "$peer / $ours")" "$(calc "$peer / $integ")"
 FT=${FT:-build/bench/floquet_time}
-# library(NAME FILE PEER_S): one line per scheme, then the schemes' agreement
+# library(NAME FILE PEER_MEAN_S PEER_BEST_S): one line per scheme (median
+# against the peer's mean, best against best), then the schemes' agreement
 library() {
 	"$FT" "$2" 200 >"$tmp/ft"
-	awk -v name="$1" -v peer="$3" 'NF == 7 {
-		printf "%s floquet %-5s %4d steps  per call %.3g ms (monodromy %.3g ms, best %.3g)  peer %.3g ms  ratio %.1f (monodromy alone %.1f)\n",
-		       name, $1, $2, 1e3 * $4, 1e3 * $6, 1e3 * $7, 1e3 * peer, peer / $4, peer / $6 }
+	awk -v name="$1" -v peer="$3" -v pbest="$4" 'NF == 7 {
+		printf "%s floquet %-5s %4d steps  per call %.3g ms (best %.3g; monodromy %.3g)  peer %.3g ms (best %.3g)  ratio %.1f (best/best %.1f)\n",
+		       name, $1, $2, 1e3 * $4, 1e3 * $5, 1e3 * $6, 1e3 * peer, 1e3 * pbest, peer / $4, pbest / $5 }
 	NF == 2 { printf "%s gauss against cvode: max |df| %.3g Hz, max |dmu| %.3g\n", name, $1, $2 }' "$tmp/ft"
 }
-library mathieu "$tmp/f.ltv" "$peer"
+library mathieu "$tmp/f.ltv" "$peer" "$(sed -n 's/^peer_monodromy_best_s //p' "$tmp/peer")"
 echo "H pencil build_s dggev_s tool_s peer_s ratio_dggev"
 for H in 4 16 64; do
 	t0=$(date +%s.%N)
@@ -43,7 +46,7 @@ for H in 4 16 64; do
 	b=$(sed -n 's/^# time: build \([^ ]*\) s, dggev \([^ ]*\) s/\1/p' "$tmp/hb")
 	g=$(sed -n 's/^# time: build \([^ ]*\) s, dggev \([^ ]*\) s/\2/p' "$tmp/hb")
 	p=$(sed -n "s/^peer_pencil_H${H}_s //p" "$tmp/peer")
-	printf '%d %d %s %s %.4g %s %.1f\n' $H "$np" "$b" "$g" "$(echo "$t1 - $t0" | bc -l)" "$p" "$(echo "$p / $g" | bc -l)"
+	printf '%d %d %s %s %.4g %s %.1f\n' $H "$np" "$b" "$g" "$(calc "$t1 - $t0")" "$p" "$(calc "$p / $g")"
 done
 
 # ---- the driveline (3-DOF supercritical, Omega = 300 rad/s) ----
@@ -61,7 +64,7 @@ curve() {  # curve floquet|hill
 		if [ "$1" = floquet ]; then "$BIN/floquet" "$tmp/c.ltv"; else "$BIN/harmonic-balance" -H 8 "$tmp/c.ltv"; fi
 	done <"$tmp/ds" | grep '^# time:' >"$tmp/times"
 	t1=$(date +%s.%N)
-	awk -v wall="$(echo "$t1 - $t0" | bc -l)" -v what="$1" '
+	awk -v wall="$(calc "$t1 - $t0")" -v what="$1" '
 	{ gsub(/,/, ""); a += $4; b += $(NF - 1) }
 	END { printf "curve %-8s 200 points  wall %.3g s  (%.3g s/point)  %s %.3g s (%.0f%%)  %s %.3g s (%.0f%%)  rest: processes, I/O\n",
 	      what, wall, wall / 200, what == "floquet" ? "integration" : "build", a, 100 * a / wall,
@@ -76,7 +79,7 @@ for w in $(seq 20 10 600); do
 	"$BIN/floquet" --mode-samples "$ns" "$tmp/c.ltv"
 done | grep '^# time:' >"$tmp/times"
 t1=$(date +%s.%N)
-awk -v wall="$(echo "$t1 - $t0" | bc -l)" '{ gsub(/,/, ""); a += $4; b += $(NF - 1) }
+awk -v wall="$(calc "$t1 - $t0")" '{ gsub(/,/, ""); a += $4; b += $(NF - 1) }
 	END { printf "campbell floquet 59 points  wall %.3g s  integration %.3g s (%.0f%%)  eig+modes %.3g s (%.0f%%)\n",
 	      wall, a, 100 * a / wall, b, 100 * b / wall }' "$tmp/times"
 
@@ -84,19 +87,19 @@ awk -v wall="$(echo "$t1 - $t0" | bc -l)" '{ gsub(/,/, ""); a += $4; b += $(NF -
 "$BIN/floquet" "$tmp/d.ltv" >"$tmp/dfl"
 integ=$(sed -n 's/^# time: integration \([^ ]*\) s.*/\1/p' "$tmp/dfl")
 t0=$(date +%s.%N); i=0; while [ $i -lt $reps ]; do "$BIN/floquet" "$tmp/d.ltv" >/dev/null; i=$((i + 1)); done; t1=$(date +%s.%N)
-ours=$(echo "($t1 - $t0) / $reps" | bc -l)
-/usr/bin/python3 "$top/bench/floquet_peer.py" 3 "$tmp/d.ltv" 2 4 8 16 >"$tmp/dpeer"
+ours=$(calc "($t1 - $t0) / $reps")
+/usr/bin/python3 "$top/bench/floquet_peer.py" 5 "$tmp/d.ltv" 2 4 8 16 >"$tmp/dpeer"
 peer=$(sed -n 's/^peer_drive_monodromy_s //p' "$tmp/dpeer")
 printf 'driveline floquet (process) %.4g s  in-library integration %s s  peer %s s  ratio (process) %.1f  ratio (library) %.1f  peer max|mu| %s, ours %s\n' \
-	"$ours" "$integ" "$peer" "$(echo "$peer / $ours" | bc -l)" "$(echo "$peer / $integ" | bc -l)" \
+	"$ours" "$integ" "$peer" "$(calc "$peer / $ours")" "$(calc "$peer / $integ")" \
 	"$(sed -n 's/^peer_drive_max_abs_mu //p' "$tmp/dpeer")" "$(sed -n 's/^# max_abs_mu = //p' "$tmp/dfl")"
-library driveline "$tmp/d.ltv" "$peer"
+library driveline "$tmp/d.ltv" "$peer" "$(sed -n 's/^peer_drive_monodromy_best_s //p' "$tmp/dpeer")"
 # the 200-point curve in one process (natfreq, Fourier order 16), each scheme
 for s in gauss cvode; do
 	t0=$(date +%s.%N)
 	"$BIN/natfreq" -p "$par" --sweep delta0 --from 0 --to 45 --points 200 --omega 300 --scheme $s -o "$tmp/nf-$s"
 	t1=$(date +%s.%N)
-	printf 'natfreq curve %-5s 200 points  wall %.3g s  %s\n' $s "$(echo "$t1 - $t0" | bc -l)" \
+	printf 'natfreq curve %-5s 200 points  wall %.3g s  %s\n' $s "$(calc "$t1 - $t0")" \
 		"$(sed -n 's/^# time per point: //p' "$tmp/nf-$s")"
 done
 paste "$tmp/nf-gauss" "$tmp/nf-cvode" | awk '!/^#/ && NF { d = $5 - $12; d = d < 0 ? -d : d; if (d > m) m = d }

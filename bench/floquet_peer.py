@@ -2,7 +2,8 @@
 """floquet_peer.py: the SciPy/NumPy peer of floquet and harmonic-balance.
 Same monodromy (solve_ivp DOP853 on the (2n)^2 system, rtol 1e-13) and the
 same Hill pencil (scipy.linalg.eig) for the damped Mathieu equation.
-Prints: seconds per monodromy+eig, seconds per pencil solve of size 2(2H+1).
+Prints: seconds per monodromy+eig (mean, and the best run: _best_s),
+seconds per pencil solve of size 2(2H+1).
 With an LTV samples file (floquet_peer.py REPS FILE H...): the same for
 that driveline system (monodromy of the (2n)^2 system by DOP853 on the
 trigonometric interpolant, and Hill pencils on the complex basis)."""
@@ -52,9 +53,16 @@ def pencil(H):
     return eig(A, B)
 
 reps = int(sys.argv[1]) if len(sys.argv) > 1 else 5
-t0 = time.perf_counter()
-for _ in range(reps): monodromy()
-print("peer_monodromy_s %.6g" % ((time.perf_counter() - t0) / reps))
+def timed(f, reps):
+    """Mean and best wall time of reps calls of f (the last result too)."""
+    ts = []
+    for _ in range(reps):
+        t0 = time.perf_counter(); r = f(); ts.append(time.perf_counter() - t0)
+    return sum(ts) / reps, min(ts), r
+
+mean, best, _ = timed(monodromy, reps)
+print("peer_monodromy_s %.6g" % mean)
+print("peer_monodromy_best_s %.6g" % best)
 for H in (4, 16, 64):
     t0 = time.perf_counter()
     for _ in range(reps): pencil(H)
@@ -92,11 +100,12 @@ def driveline(path, reps, Hs):
         P = y.reshape(2 * n, 2 * n, order="F")
         x, v = P[:n], P[n:]
         return np.vstack([v, -np.linalg.solve(M, K @ x + C @ v)]).ravel(order="F")
-    t0 = time.perf_counter()
-    for _ in range(reps):
+    def mono():
         s = solve_ivp(rhs, (0, T), np.eye(2 * n).ravel(order="F"), method="DOP853", rtol=1e-13, atol=1e-15)
-        mu = np.linalg.eigvals(s.y[:, -1].reshape(2 * n, 2 * n, order="F"))
-    print("peer_drive_monodromy_s %.6g" % ((time.perf_counter() - t0) / reps))
+        return np.linalg.eigvals(s.y[:, -1].reshape(2 * n, 2 * n, order="F"))
+    mean, best, mu = timed(mono, reps)
+    print("peer_drive_monodromy_s %.6g" % mean)
+    print("peer_drive_monodromy_best_s %.6g" % best)
     print("peer_drive_max_abs_mu %.12g" % max(abs(mu)))
     # Hill on the complex basis e^{i k w t}, k = -H..H (unitarily similar to
     # the real cos/sin basis of lib/hill.c: the same eigenvalues, same size)

@@ -314,7 +314,7 @@ typedef struct gauss {
 	int n, n2;
 	double *ent;       /* entries at a node */
 	double *G, *R;     /* the stage system (GS n)^2 and its right-hand sides / stage accelerations, GS n x n2 */
-	double *Z;         /* n x n2 */
+	double *Z;         /* n x n2: Yx + h c_i Yv */
 	int *ipiv;         /* GS n */
 	double aa[GS][GS], ba[GS];  /* (a a)_ij, (b^T a)_j */
 	long nevals;
@@ -358,7 +358,8 @@ static int gauss_alloc(gauss *g, const dl_ltv *L)
 }
 
 /* One step from t to t + h of Y = (Yx; Yv), n2 x n2 column-major, in place
- * (the stage system of floquet.h).  -1: the stage system is singular. */
+ * (the stage system of floquet.h; R holds the right-hand sides, then the
+ * stage accelerations Z).  -1: the stage system is singular. */
 static int gauss_step(gauss *g, double t, double h, double *Y)
 {
 	int n = g->n, n2 = g->n2, sn = GS * n;
@@ -390,7 +391,7 @@ static int gauss_step(gauss *g, double t, double h, double *Y)
 	}
 	if (dl_eig_solve(sn, n2, G, R, g->ipiv) != 0)
 		return -1;
-	/* Yx += h Yv + h^2 sum_j (b^T a)_j Acc_j;  Yv += h sum_i b_i Acc_i */
+	/* Yx += h Yv + h^2 sum_j (b^T a)_j Z_j;  Yv += h sum_i b_i Z_i */
 	for (int c = 0; c < n2; c++)
 		for (int r = 0; r < n; r++) {
 			double sx = 0, sv = 0;

@@ -19,33 +19,44 @@
  * node and the system is linear: an s-stage Gauss method is then one
  * linear solve per step, of order 2s (superconvergent at the step ends),
  * A-stable (a strongly damped mode decays instead of blowing up, whatever
- * h |lambda|), and symmetric (its error expands in even powers of h, so
- * step doubling gives a clean estimate).  Its stages need no matrix
- * exponential (a Magnus scheme of the same order needs nested commutators
- * and an exponential of a badly scaled A: ||M^-1 K|| ~ 1e6 against ||I|| =
- * 1 for the driveline).  The second-order structure halves the solve:
- * with B = M^-1 K, D = M^-1 C at the nodes t + c_j h, the stage velocities
- * V_i (n x n2 each) solve the (s n) x (s n) system
- *     V_i + h sum_l a_il D_l V_l + h^2 sum_l (sum_j a_ij a_jl B_j) V_l
- *         = Yv - h sum_j a_ij B_j Yx,
- * stage positions X_i = Yx + h sum_l a_il V_l, and the step is
- *     Yx += h sum_i b_i V_i,   Yv -= h sum_i b_i (B_i X_i + D_i V_i),
- * exactly the collocation step of the first-order form (substitute X into
- * V; Hairer, Norsett & Wanner I, II.7; tableau Hairer & Wanner II, IV.5).
+ * h |lambda|), symplectic (an undamped system keeps |mu| = 1 on its stable
+ * bands to rounding) and symmetric (its error expands in even powers of h,
+ * so step doubling gives a clean estimate and one extrapolation gains two
+ * orders).  Its stages need no matrix exponential (a Magnus scheme of the
+ * same order needs nested commutators and an exponential of a badly
+ * scaled A: ||M^-1 K|| ~ 1e6 against ||I|| = 1 for the driveline) and no
+ * M^-1: written for the second-order form (Nystrom form of collocation,
+ * Hairer, Norsett & Wanner I, II.14), the stage accelerations Z_i (n x n2)
+ * at the nodes t + c_i h solve the (s n) x (s n) system
+ *     M_i Z_i + h sum_j a_ij C_i Z_j + h^2 sum_j (a a)_ij K_i Z_j
+ *         = -C_i Yv - K_i (Yx + h c_i Yv)
+ * (collocation M x'' + C x' + K x = 0 at node i, with stage velocities
+ * V_i = Yv + h sum_j a_ij Z_j and positions X_i = Yx + h sum_j a_ij V_j),
+ * and the step is Yv += h sum_i b_i Z_i, Yx += h Yv + h^2 sum_j (b^T a)_j
+ * Z_j: exactly the collocation step of the first-order form, one LU of a
+ * 3n x 3n matrix (9 x 9 for the driveline) per step.  Tableau: Hairer &
+ * Wanner II, Table IV.5.2 (s = 3, order 6).
  *
  * Step count (gauss).  N0 = nsamp steps (the mode samples fall on step
- * ends), then Phi_N and Phi_{N/2}; the error of Phi_N is estimated as
- * |Phi_N - Phi_{N/2}| / (2^6 - 1) (Richardson: leading error term C h^6),
- * in the max norm of the balanced matrix diag(1, s) Phi diag(1, 1/s) (x
- * and x' blocks brought to one scale, s^2 = max|Phi_xv| / max|Phi_vx|:
- * multipliers are invariant under that similarity, entries are not)
- * relative to its largest entry.  N doubles until the estimate is <= rtol
- * (the fine result is returned, not the extrapolated one, so the estimate
- * bounds what is reported).  A non-asymptotic coarse result (h |lambda| >
- * 1 on an oscillating mode) differs at O(1) and forces a doubling.  No
- * half-period symmetry is used: for the damped systems here A(t + T/2) is
- * not similar to A(t) or to -A(-t) (time reversal flips the sign of C), so
- * Phi(T) is not a square of a half-period map in general.
+ * ends), with N/2 and N/4 steps beside it.  Richardson: Phi_N has the error
+ * C h^6 + O(h^8), so E_N = Phi_N + (Phi_N - Phi_{N/2}) / (2^6 - 1) is of
+ * order 8, and the error of E_N is estimated as |E_N - E_{N/2}| / (2^8 -
+ * 1).  The norm: max norm of the balanced matrix diag(1, 1/s) Phi diag(1,
+ * s) (x and x' blocks brought to one scale, s^2 = max|Phi_vx| /
+ * max|Phi_xv|: multipliers are invariant under that similarity, entries
+ * are not), relative to its largest entry.  N doubles (one new run; the
+ * other two levels are kept) until the estimate is <= tol; E_N, whose
+ * error the estimate bounds, is returned (measured: the estimate is 0.8 to
+ * 2 times the actual error).  A non-asymptotic coarse level (h |lambda| >
+ * 1 on an oscillating mode) differs at O(1) and forces a doubling.  At the
+ * rounding floor (after a fall by 2^6 or more, a doubling that does not
+ * halve the estimate) the result is kept with its estimate, which then
+ * exceeds tol.  No half-period symmetry is used: the classical half-period
+ * trick for Hill's equation needs R A(-t) R = -A(t), R = diag(I, -I),
+ * i.e. B = M^-1 K even and D = M^-1 C odd in t; a constant damping D != 0
+ * is even, so it fails for every system here (all are damped).  Nor is
+ * A(t + T/2) = A(t): the odd harmonics would have to vanish, and the first
+ * is the largest.
  *
  * Branch rule (docs/floquet.md).  The Floquet solution of mu with Phi(T) v =
  * mu v is s(t) = Phi(t) v = e^{lambda0 t} p(t), lambda0 = Log(mu)/T

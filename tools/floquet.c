@@ -11,14 +11,14 @@
  *   s = (x, x'), s' = A(t) s, A = [0 I; -M^-1 K  -M^-1 C], period T = 2 pi/w.
  *   Monodromy Phi(T): Phi' = A Phi, Phi(0) = I, all 2n columns together, by
  *   Gauss-Legendre collocation (order 6, steps doubled until the estimated
- *   error is below rtol) or by CVODE (--scheme cvode, the reference), stopped
+ *   error is below rtol; Richardson-extrapolated) or by CVODE (--scheme cvode, the reference), stopped
  *   exactly at T.  Multipliers mu = eig Phi(T)
  *   (LAPACK dgeev); exponents lambda = Log(mu)/T + i k w on the branch k
  *   whose Floquet mode's periodic part is dominated by its mean (column
  *   'dominance': that harmonic's energy share, 1 = pure); f_hz = Im lambda /
  *   2 pi.  Stable when every |mu| < 1; stability_margin = 1 - max |mu|.
- *   Checks in the header: Liouville, det Phi(T) = exp(int_0^T tr A dt)
- *   (relative residual), and for each multiplier theory fixes (header key
+ *   Checks in the header: Liouville, log|det Phi(T)| = int_0^T tr A dt
+ *   (relative residual; a bound when a multiplier is unresolved), and for each multiplier theory fixes (header key
  *   fixed_multipliers of the input, e.g. the driveline's rigid-body 1, or
  *   --fixed MU) the distance of the nearest computed one.
  *
@@ -115,8 +115,10 @@ static int parse(int argc, char **argv, options *o)
 			if (dl_parse_double(optarg, &d) != 0 || !(d > 0) || d >= 1)
 				fprintf(stderr, "%s: --%s %s: want a tolerance in (0, 1)\n", prog, c == O_RTOL ? "rtol" : "atol",
 				        optarg), bad = 1;
+			else if (c == O_RTOL)
+				o->fo.rtol = o->fo.tol = d;   /* each scheme reads its own */
 			else
-				*(c == O_RTOL ? &o->fo.rtol : &o->fo.atol) = d, o->fo.tol = c == O_RTOL ? d : o->fo.tol;
+				o->fo.atol = d;
 			break;
 		case O_MAXSTEPS:
 			if (dl_parse_long(optarg, &l) != 0 || l < 1)

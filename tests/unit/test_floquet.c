@@ -340,8 +340,8 @@ static void mathieu_dataset(void)
  * converged reference: the error falls by about 2^8 per doubling (order
  * 6, extrapolated once: 2^6 would mean the extrapolation did nothing;
  * measured 416 from N = 8, still pre-asymptotic, and 250 from 16), and
- * the estimate is within a factor 2 of the error (the measured ratio is
- * 0.4..1.2: the estimate is relative to the largest balanced entry). */
+ * the estimate is within a factor 2 of the error (measured: estimate /
+ * error = 1.1..2.1 here; both relative to the largest entry). */
 static void convergence(void)
 {
 	dl_ltv L;
