@@ -81,8 +81,9 @@
  * an error u max|mu| in the multipliers moves log|mu_i| by u max|mu| /
  * |mu_i|, so the residual implies the accuracy rel / S, S = sum_i max|mu|
  * / |mu_i|, and |mu| = 1 is decided within mu_tol = max(10 n2 rel / S, u),
- * u = 100 rtol, the monodromy's relative accuracy (for multipliers of one
- * modulus this is max(10 rel, u)).  A multiplier at or below 1e3 u max|mu|
+ * u the monodromy's relative accuracy: cvode 100 rtol (its global error
+ * under local error control), gauss 10 max(tol, err_est) (for multipliers
+ * of one modulus the rule is max(10 rel, u), the former one).  A multiplier at or below 1e3 u max|mu|
  * carries fewer than 3 digits (unresolved), and then so does det: the
  * identity gives only the bound int tr A <= sum of the resolved log|mu|
  * + (unresolved count) log(1e3 u max|mu|), checked instead; rel is then
