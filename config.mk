@@ -12,7 +12,9 @@ SUNDIALS_LIBS = -lsundials_cvode -lsundials_arkode -lsundials_nvecserial \
                 -lsundials_sunlinsoldense -lsundials_sunmatrixdense \
                 -lsundials_sunnonlinsolfixedpoint
 CPPFLAGS_ALL = -Ilib -DDL_VERSION='"$(VERSION)"' $(shell pkg-config --cflags $(PKGS))
-LDLIBS_ALL   = $(SUNDIALS_LIBS) $(shell pkg-config --libs $(PKGS)) -lm
+# SLICOT (Debian libslicot-dev, Fortran, no pkg-config file): lib/riccati.c only.
+SLICOT_LIBS = -lslicot
+LDLIBS_ALL   = $(SUNDIALS_LIBS) $(SLICOT_LIBS) $(shell pkg-config --libs $(PKGS)) -lm
 ifeq ($(SAN),1)
 OPT      = -O1 -g -fno-omit-frame-pointer
 SANFLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined

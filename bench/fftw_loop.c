@@ -93,7 +93,7 @@ int main(int argc, char **argv)
 		best_bare = fmin(best_bare, now() - t0);
 		t0 = now();
 		for (long j = 0; j < nframes; j++) {
-			dl_stft_frame(s, x + j * step, out);
+			dl_stft_frame(s, x + j * step, out, NULL);
 			sum += out[1];
 		}
 		best_eng = fmin(best_eng, now() - t0);

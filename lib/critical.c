@@ -255,10 +255,10 @@ typedef struct {
 	int failed;
 } run_ctx;
 
-static int run_sink(double t, const double *y, const dl_model_aux *aux, void *user)
+static int run_sink(const dl_sim_sample *s, void *user)
 {
 	run_ctx *rc = user;
-	int cls = dl_crit_classifier_push(rc->c, t, aux->thL, &rc->err);
+	int cls = dl_crit_classifier_push(rc->c, s->t, s->aux->thL, &rc->err);
 	if (cls < 0) {
 		rc->failed = 1;
 		return 1;

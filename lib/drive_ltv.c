@@ -1,10 +1,17 @@
 /* drive_ltv.c: see drive_ltv.h. */
 #include "drive_ltv.h"
 
+#include <complex.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include "hill.h"
+#include "num.h"
 #include "orbit.h"
+
+const char *const dl_drive_about_names[] = {"steady", "orbit", NULL};
+const char *const dl_drive_solver_names[] = {"floquet", "hill", NULL};
 
 typedef struct {
 	const dl_model *m;
@@ -52,7 +59,6 @@ int dl_drive_ltv(const dl_model *m, double Omega, double Tm, int about_orbit, in
 	dl_ltv_sample_fn(L, drive_fn, &d);
 	if (info) {
 		info->Tm = d.Tm;
-		info->about_orbit = about_orbit;
 		info->orbit_iterations = orbit.iterations;
 		info->orbit_residual = orbit.residual;
 		info->max_eq_residual = d.worst_resid;
@@ -60,4 +66,91 @@ int dl_drive_ltv(const dl_model *m, double Omega, double Tm, int about_orbit, in
 out:
 	dl_orbit_free(&orbit);
 	return code;
+}
+
+void dl_drive_modes_opts_default(dl_drive_modes_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->samples = 64;
+	o->order = 16;
+	o->H = 8;
+	dl_floquet_opts_default(&o->fo);
+}
+
+void dl_drive_modes_header(dl_writer *w, const dl_drive_modes_opts *o)
+{
+	dl_writer_meta(w, "about", "%s", dl_drive_about_names[o->about_orbit]);
+	dl_writer_meta(w, "solver", "%s", dl_drive_solver_names[o->hill]);
+	if (o->hill)
+		dl_writer_meta(w, "harmonics", "%d", o->H);
+	else {
+		dl_writer_meta(w, "scheme", "%s", dl_floquet_scheme_name(o->fo.scheme));
+		dl_writer_meta_double(w, "rtol", o->fo.scheme == DL_FLOQ_CVODE ? o->fo.rtol : o->fo.tol);
+	}
+	dl_writer_meta(w, "samples", "%d", o->samples);
+	dl_writer_meta(w, "order", "%d", o->order < 0 ? o->samples / 2 : o->order);
+}
+
+static int modes_alloc(dl_drive_modes *r, int count, dl_err *e)
+{
+	if (!(r->mode = malloc((count > 0 ? count : 1) * sizeof *r->mode)))
+		return dl_err_set(e, DL_ENOMEM, "out of memory for %d modes", count);
+	r->count = count;
+	return DL_OK;
+}
+
+static int floquet_modes(const dl_ltv *L, const dl_floquet_opts *fo, dl_drive_modes *r, dl_err *e)
+{
+	dl_floquet F;
+	dl_floquet_opts o = *fo;
+	int code;
+	if (o.nsamp == 0)
+		o.nsamp = dl_floquet_mode_samples(L->omega, DL_FLOQUET_F_MAX_HZ);
+	code = dl_floquet_compute(L, &o, &F, e);
+	r->secs_integ = F.secs_integ;
+	r->secs_eig = F.secs_eig;
+	if (code == DL_OK && (code = modes_alloc(r, F.n2, e)) == DL_OK)
+		for (int k = 0; k < F.n2; k++)
+			r->mode[k] = (dl_drive_mode){F.lambda[k], cabs(F.mu[k]), F.dominance[k]};
+	dl_floquet_free(&F);
+	return code;
+}
+
+static int hill_modes(const dl_ltv *L, int H, dl_drive_modes *r, dl_err *e)
+{
+	dl_hill R;
+	dl_hill_opts ho = {H, 0};
+	double T = dl_ltv_period(L), t0 = dl_now();
+	int code = dl_hill_compute(L, &ho, &R, e);
+	r->secs_eig = dl_now() - t0;
+	if (code == DL_OK && (code = modes_alloc(r, R.nphys, e)) == DL_OK)
+		for (int k = 0; k < R.nphys; k++) {
+			double complex lam = R.lambda[R.phys[k]];
+			r->mode[k] = (dl_drive_mode){lam, exp(creal(lam) * T), R.central[R.phys[k]]};
+		}
+	dl_hill_free(&R);
+	return code;
+}
+
+int dl_drive_modes_at(const dl_model *m, double Omega, const dl_drive_modes_opts *o, dl_drive_modes *r, dl_err *e)
+{
+	dl_ltv L;
+	double t0 = dl_now();
+	int code;
+
+	memset(r, 0, sizeof *r);
+	if ((code = dl_drive_ltv(m, Omega, NAN, o->about_orbit, o->samples, &L, NULL, e)) == DL_OK &&
+	    (code = dl_ltv_fourier(&L, o->order, e)) == DL_OK) {
+		r->secs_build = dl_now() - t0;
+		code = o->hill ? hill_modes(&L, o->H, r, e) : floquet_modes(&L, &o->fo, r, e);
+	}
+	dl_ltv_free(&L);
+	return code;
+}
+
+void dl_drive_modes_free(dl_drive_modes *r)
+{
+	free(r->mode);
+	r->mode = NULL;
+	r->count = 0;
 }

@@ -15,6 +15,11 @@
  *   dl_eig_det      det A                       dgetrf
  *   dl_eig_logdet   log|det A| and its sign     dgetrf (no under/overflow)
  *   dl_eig_solve    A X = B in place            dgetrf + dgetrs, no malloc
+ *   dl_eig_symmetric  eigenvalues of A = A'     dsyev, ascending
+ *   dl_eig_svd      singular values             dgesvd, descending
+ *   dl_eig_qr       A = Q R, Q square           dgeqrf + dorgqr
+ *   dl_eig_lstsq    min ||A X - B||, min ||X||  dgelsd (SVD, rank by rcond)
+ *   dl_eig_svd_shift  sigma_min, sigma_max of A - z E, z complex   dgesvd
  *
  * Infinite eigenvalues of a pencil: LAPACK returns (alpha, beta) with beta
  * exactly or nearly zero when B is singular.  We call an eigenvalue infinite
@@ -59,5 +64,36 @@ int dl_eig_logdet(int n, const double *A, double *logabs, int *sign, dl_err *e);
  * right-hand sides of integrators: no allocation, no message.  Returns 0,
  * or k > 0 when U(k,k) is exactly zero (A singular). */
 int dl_eig_solve(int n, int nrhs, double *A, double *B, int *ipiv);
+
+/* Eigenvalues w[0..n) (ascending) of the symmetric n x n matrix A (not
+ * modified; only its upper triangle is read).  DL_ENUM when dsyev fails. */
+int dl_eig_symmetric(int n, const double *A, double *w, dl_err *e);
+
+/* Singular values s[0..min(m,n)) (descending) of the m x n matrix A (not
+ * modified).  DL_ENUM when dgesvd fails to converge. */
+int dl_eig_svd(int m, int n, const double *A, double *s, dl_err *e);
+
+/* Householder QR of the m x n matrix A (m >= n >= 1, not modified): Q is m
+ * x m orthogonal (the full basis: its last m - n columns span the
+ * orthogonal complement of range A when A has rank n), R is m x n, upper
+ * triangular, zero below the diagonal, A = Q R.  No pivoting: the signs of
+ * diag R are LAPACK's. */
+int dl_eig_qr(int m, int n, const double *A, double *Q, double *R, dl_err *e);
+
+/* Minimum-norm least-squares solution X (n x nrhs) of A X = B, A m x n, B m
+ * x nrhs (neither modified), by the SVD (dgelsd): singular values below
+ * rcond * sigma_max count as zero (rcond < 0: machine precision).  *rank
+ * (may be NULL) receives the effective rank. */
+int dl_eig_lstsq(int m, int n, int nrhs, const double *A, const double *B, double *X, double rcond, int *rank,
+                 dl_err *e);
+
+/* Extreme singular values of the complex m x n matrix A - z E (A, E real,
+ * not modified; z complex), for rank tests of pencils (PBH, Rosenbrock).
+ * For Im z != 0 through the real embedding [[X_r, -X_i], [X_i, X_r]] (2m x
+ * 2n), whose singular values are those of X = X_r + i X_i, each twice: no
+ * complex LAPACK needed.  smin = the min(m, n)-th, smax = the largest (either
+ * may be NULL). */
+int dl_eig_svd_shift(int m, int n, const double *A, const double *E, double _Complex z, double *smin, double *smax,
+                     dl_err *e);
 
 #endif

@@ -3,7 +3,7 @@
  * The library never prints and never exits.  A function that can fail takes a
  * dl_err * as its last argument, fills it on failure and returns the code.  A
  * tool turns the filled value into one line on stderr, "tool: message", and
- * exits with the code.  Codes double as exit statuses (docs/exit-codes.md):
+ * exits with the code.  Codes double as exit statuses (docs/streams.md, "Exit codes"):
  *
  *   DL_OK      0  success
  *   DL_EDATA   1  bad input data: a stream, a parameter file, a value

@@ -6,7 +6,6 @@
 #include <fftw3.h>
 
 struct dl_fft {
-	int n, dir;
 	double *re;
 	fftw_complex *c;
 	fftw_plan p;
@@ -22,8 +21,6 @@ dl_fft *dl_fft_alloc(int n, int direction, int effort, dl_err *e)
 	f = calloc(1, sizeof *f);
 	if (!f)
 		return dl_err_set(e, DL_ENOMEM, "out of memory"), NULL;
-	f->n = n;
-	f->dir = direction;
 	f->re = fftw_alloc_real(n);
 	f->c = fftw_alloc_complex(n / 2 + 1);
 	if (!f->re || !f->c)
@@ -44,7 +41,6 @@ nomem:
 
 double *dl_fft_real(dl_fft *f) { return f->re; }
 double *dl_fft_cplx(dl_fft *f) { return (double *)f->c; }
-int dl_fft_size(const dl_fft *f) { return f->n; }
 void dl_fft_exec(dl_fft *f) { fftw_execute(f->p); }
 
 void dl_fft_free(dl_fft *f)

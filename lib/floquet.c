@@ -24,21 +24,11 @@ void dl_floquet_opts_default(dl_floquet_opts *o)
 	o->nsamp = 64;
 }
 
-static const char *const scheme_names[] = { [DL_FLOQ_GAUSS] = "gauss", [DL_FLOQ_CVODE] = "cvode" };
-
-int dl_floquet_scheme_parse(const char *s, dl_floquet_scheme *sc)
-{
-	for (int i = 0; i < (int)(sizeof scheme_names / sizeof *scheme_names); i++)
-		if (!strcmp(s, scheme_names[i])) {
-			*sc = (dl_floquet_scheme)i;
-			return 0;
-		}
-	return -1;
-}
+const char *const dl_floquet_scheme_names[] = { [DL_FLOQ_GAUSS] = "gauss", [DL_FLOQ_CVODE] = "cvode", NULL };
 
 const char *dl_floquet_scheme_name(dl_floquet_scheme sc)
 {
-	return (unsigned)sc < sizeof scheme_names / sizeof *scheme_names ? scheme_names[sc] : "?";
+	return (unsigned)sc <= DL_FLOQ_CVODE ? dl_floquet_scheme_names[sc] : "?";
 }
 
 int dl_floquet_mode_samples(double omega, double f_max_hz)

@@ -110,8 +110,8 @@ typedef struct dl_floquet_opts {
 
 void dl_floquet_opts_default(dl_floquet_opts *o);
 
-/* Scheme names "gauss", "cvode"; parse returns 0 or -1. */
-int dl_floquet_scheme_parse(const char *s, dl_floquet_scheme *sc);
+/* Scheme names in enum order, NULL-terminated (for dl_cli_choice). */
+extern const char *const dl_floquet_scheme_names[];
 const char *dl_floquet_scheme_name(dl_floquet_scheme sc);
 
 /* Highest natural frequency the driveline's sweeps resolve by default: its

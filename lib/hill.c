@@ -5,20 +5,13 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "eig.h"
+#include "num.h"
 
 /* Two harmonics' weights closer than this (relative) count as a tie; ties go
  * to the smallest |Im|, then Im >= 0 (the same rule as floquet.c). */
 #define TIE 1e-6
-
-static double now(void)
-{
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 typedef struct basis {
 	int nb, *k, *sn;   /* harmonic and kind (0 cos, 1 sin) of each function */
@@ -217,10 +210,10 @@ int dl_hill_compute(const dl_ltv *L, const dl_hill_opts *o, dl_hill *R, dl_err *
 	int n = L->n, np = 0, size, code, H, nw;
 
 	memset(R, 0, sizeof *R);
-	t0 = now();
+	t0 = dl_now();
 	if ((code = dl_hill_pencil(L, o, &A, &Bm, &np, e)) != DL_OK)
 		return code;
-	R->secs_build = now() - t0;
+	R->secs_build = dl_now() - t0;
 	if (basis_make(&B, o) != 0) {
 		code = dl_err_set(e, DL_ENOMEM, "out of memory");
 		goto out;
@@ -246,12 +239,12 @@ int dl_hill_compute(const dl_ltv *L, const dl_hill_opts *o, dl_hill *R, dl_err *
 		code = dl_err_set(e, DL_ENOMEM, "out of memory for a pencil of size %d", np);
 		goto out;
 	}
-	t0 = now();
+	t0 = dl_now();
 	if ((code = dl_eig_pencil(np, A, Bm, R->lambda, R->finite, V, &R->ninf, e)) != DL_OK) {
 		dl_err_prefix(e, "harmonic balance pencil of size %d", np);
 		goto out;
 	}
-	R->secs_eig = now() - t0;
+	R->secs_eig = dl_now() - t0;
 	for (int j = 0; j < np; j++) {
 		const double complex *z = V + (size_t)j * np;   /* Q = z[0..size) */
 		double tot = 0, wmax = 0, best = INFINITY;
@@ -311,4 +304,16 @@ out:
 	free(W);
 	free(B.k);
 	return code;
+}
+
+double complex dl_hill_nearest(const dl_hill *R, double complex z)
+{
+	double complex b = INFINITY;
+	double d = INFINITY;
+	for (int i = 0; i < R->nphys; i++)
+		if (cabs(z - R->lambda[R->phys[i]]) < d) {
+			b = R->lambda[R->phys[i]];
+			d = cabs(z - b);
+		}
+	return b;
 }

@@ -65,4 +65,9 @@ int dl_hill_pencil(const dl_ltv *L, const dl_hill_opts *o, double **A, double **
 int dl_hill_compute(const dl_ltv *L, const dl_hill_opts *o, dl_hill *R, dl_err *e);
 void dl_hill_free(dl_hill *R);
 
+/* The physical eigenvalue nearest z (INFINITY when there is none): the
+ * error of a Floquet exponent z against Hill's (harmonic-balance
+ * --compare). */
+double _Complex dl_hill_nearest(const dl_hill *R, double _Complex z);
+
 #endif

@@ -6,6 +6,7 @@
 #include "integ.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -32,7 +33,27 @@ struct dl_integ {
 	double t;          /* time of the last return */
 	int failed_rhs;    /* sign of the last user RHS failure */
 	long nfailed_rhs;  /* right-hand-side calls that reported a failure */
+	dl_root_fn g;      /* switching surfaces, NULL: none */
+	int nroots;
+	char why[400];     /* SUNDIALS' own message of the last failure, "" if none */
 };
+
+/* SUNDIALS' messages are ours: instead of its default handler printing
+ * "[CVODE ERROR] ..." on stderr, keep the text for the dl_err of the
+ * failing call.  Warnings (error_code > 0) are kept too until a failure
+ * replaces them. */
+static void err_bridge(int code, const char *module, const char *function, char *msg, void *ud)
+{
+	dl_integ *I = ud;
+	snprintf(I->why, sizeof I->why, "%s %s: %s", module, function, msg);
+	(void)code;
+}
+
+static int root_bridge(realtype t, N_Vector y, realtype *g, void *ud)
+{
+	dl_integ *I = ud;
+	return I->g(t, N_VGetArrayPointer(y), g, I->user);
+}
 
 static int rhs_bridge(realtype t, N_Vector y, N_Vector ydot, void *ud)
 {
@@ -70,8 +91,7 @@ const char *dl_integ_method_name(dl_integ_method m)
 
 static int fail(dl_integ *I, dl_err *e, const char *call, int flag)
 {
-	(void)I;
-	return dl_err_set(e, DL_ENUM, "SUNDIALS %s failed (flag %d)", call, flag);
+	return dl_err_set(e, DL_ENUM, "SUNDIALS %s failed (flag %d)%s%s", call, flag, I->why[0] ? ": " : "", I->why);
 }
 
 dl_integ *dl_integ_alloc(int n, dl_rhs_fn f, void *user, double t0, const double *y0,
@@ -88,7 +108,7 @@ dl_integ *dl_integ_alloc(int n, dl_rhs_fn f, void *user, double t0, const double
 	I->user = user;
 	I->t = t0;
 	if (I->o.max_steps <= 0)
-		I->o.max_steps = 100000;
+		I->o.max_steps = DL_INTEG_MAX_STEPS;
 	if ((flag = SUNContext_Create(NULL, &I->ctx)) != 0) {
 		fail(I, e, "SUNContext_Create", flag);
 		free(I);
@@ -106,7 +126,8 @@ dl_integ *dl_integ_alloc(int n, dl_rhs_fn f, void *user, double t0, const double
 		I->mem = ERKStepCreate(rhs_bridge, t0, I->y, I->ctx);
 		if (!I->mem)
 			goto nomem;
-		if ((flag = ERKStepSetUserData(I->mem, I)) < 0 ||
+		if ((flag = ERKStepSetErrHandlerFn(I->mem, err_bridge, I)) < 0 ||
+		    (flag = ERKStepSetUserData(I->mem, I)) < 0 ||
 		    (flag = ERKStepSStolerances(I->mem, o->rtol, o->atol)) < 0 ||
 		    (flag = ERKStepSetMaxNumSteps(I->mem, I->o.max_steps)) < 0 ||
 		    (flag = ERKStepSetTableNum(I->mem, o->erk_table >= 0 ? (ARKODE_ERKTableID)o->erk_table
@@ -123,7 +144,8 @@ dl_integ *dl_integ_alloc(int n, dl_rhs_fn f, void *user, double t0, const double
 		I->mem = CVodeCreate(adams ? CV_ADAMS : CV_BDF, I->ctx);
 		if (!I->mem)
 			goto nomem;
-		if ((flag = CVodeInit(I->mem, rhs_bridge, t0, I->y)) < 0 ||
+		if ((flag = CVodeSetErrHandlerFn(I->mem, err_bridge, I)) < 0 ||
+		    (flag = CVodeInit(I->mem, rhs_bridge, t0, I->y)) < 0 ||
 		    (flag = CVodeSetUserData(I->mem, I)) < 0 ||
 		    (flag = CVodeSStolerances(I->mem, o->rtol, o->atol)) < 0 ||
 		    (flag = CVodeSetMaxNumSteps(I->mem, I->o.max_steps)) < 0) {
@@ -197,11 +219,17 @@ static const char *explain(dl_integ_method m, int flag)
 	}
 }
 
-static int advance(dl_integ *I, double tout, double *y, int exact, dl_err *e)
+/* Advance towards tout (exactly to it when exact).  *troot receives the
+ * time reached: tout, or the zero of a switching function where the
+ * integrator stopped (then *hit = 1 and y is the state there). */
+static int advance(dl_integ *I, double tout, double *y, int exact, double *treached, int *hit, dl_err *e)
 {
 	realtype tret = I->t;
 	int flag;
 
+	I->why[0] = '\0';
+	if (hit)
+		*hit = 0;
 	if (I->o.method == DL_ARKODE_ERK) {
 		if (exact && (flag = ERKStepSetStopTime(I->mem, tout)) < 0)
 			return fail(I, e, "ERKStepSetStopTime", flag);
@@ -214,17 +242,64 @@ static int advance(dl_integ *I, double tout, double *y, int exact, dl_err *e)
 	if (flag < 0) {
 		double tnow = dl_integ_time(I);
 		return dl_err_set(e, DL_ENUM, "integrator (%s) failed at t = %.9g s on the way to %.9g s: %s (flag %d; "
-		                  "%ld right-hand-side calls refused their state)",
+		                  "%ld right-hand-side calls refused their state)%s%s",
 		                  dl_integ_method_name(I->o.method), tnow, tout, explain(I->o.method, flag), flag,
-		                  I->nfailed_rhs);
+		                  I->nfailed_rhs, I->why[0] ? "; " : "", I->why);
 	}
+	if (hit && (flag == CV_ROOT_RETURN || flag == ARK_ROOT_RETURN))
+		*hit = 1;
 	I->t = tret;
+	if (treached)
+		*treached = tret;
 	memcpy(y, N_VGetArrayPointer(I->y), I->n * sizeof *y);
 	return DL_OK;
 }
 
-int dl_integ_to(dl_integ *I, double tout, double *y, dl_err *e) { return advance(I, tout, y, 0, e); }
-int dl_integ_to_exact(dl_integ *I, double tout, double *y, dl_err *e) { return advance(I, tout, y, 1, e); }
+int dl_integ_to(dl_integ *I, double tout, double *y, dl_err *e) { return advance(I, tout, y, 0, NULL, NULL, e); }
+int dl_integ_to_exact(dl_integ *I, double tout, double *y, dl_err *e)
+{
+	return advance(I, tout, y, 1, NULL, NULL, e);
+}
+
+int dl_integ_set_roots(dl_integ *I, int nroots, dl_root_fn g, dl_err *e)
+{
+	int flag;
+	if (nroots < 0 || nroots > DL_INTEG_MAX_ROOTS)
+		return dl_err_set(e, DL_EUSAGE, "%d switching functions: at most %d", nroots, DL_INTEG_MAX_ROOTS);
+	I->g = g;
+	I->nroots = g ? nroots : 0;
+	if (I->o.method == DL_ARKODE_ERK)
+		flag = ERKStepRootInit(I->mem, I->nroots, I->nroots ? root_bridge : NULL);
+	else
+		flag = CVodeRootInit(I->mem, I->nroots, I->nroots ? root_bridge : NULL);
+	if (flag < 0)
+		return fail(I, e, "RootInit", flag);
+	/* a surface the state starts on (a limit active at t = 0) is not news */
+	if (I->nroots)
+		flag = I->o.method == DL_ARKODE_ERK ? ERKStepSetNoInactiveRootWarn(I->mem) : CVodeSetNoInactiveRootWarn(I->mem);
+	return flag < 0 ? fail(I, e, "SetNoInactiveRootWarn", flag) : DL_OK;
+}
+
+int dl_integ_to_event(dl_integ *I, double tout, double *t, double *y, int *dir, dl_err *e)
+{
+	int hit, code, found[DL_INTEG_MAX_ROOTS] = {0};
+	if ((code = advance(I, tout, y, 0, t, &hit, e)) != DL_OK)
+		return code;
+	if (!hit) {
+		/* reached tout: the state there, not the integrator's step end */
+		*t = tout;
+		if (dir)
+			memset(dir, 0, I->nroots * sizeof *dir);
+		return DL_OK;
+	}
+	if (I->o.method == DL_ARKODE_ERK)
+		ERKStepGetRootInfo(I->mem, found);
+	else
+		CVodeGetRootInfo(I->mem, found);
+	if (dir)
+		memcpy(dir, found, I->nroots * sizeof *dir);
+	return DL_INTEG_ROOT;
+}
 
 int dl_integ_set_stop(dl_integ *I, double tstop, dl_err *e)
 {

@@ -192,6 +192,40 @@ int dl_ltv_mathieu(dl_ltv *L, double a, double q, double c, dl_err *e)
 
 /* ---- streams ---- */
 
+/* Header value of key, looked up also under the upstream prefixes "in." that
+ * each tool of a pipeline adds (dl_writer_meta_from): up to META_UP - 1 of
+ * them (linearize | fourier-approx | floquet needs 1; 3 leave room). */
+#define META_UP 4
+static const char *meta_up(const dl_reader *r, const char *key)
+{
+	char k[128];
+	for (int depth = 0; depth < META_UP; depth++) {
+		const char *v;
+		k[0] = '\0';
+		for (int i = 0; i < depth; i++)
+			strcat(k, "in.");
+		strcat(k, key);
+		if ((v = dl_reader_meta(r, k)))
+			return v;
+	}
+	return NULL;
+}
+
+int dl_ltv_fixed_multipliers(const dl_ltv *L, double *mu, int max, dl_err *e)
+{
+	const char *s = L->hdr ? meta_up(L->hdr, "fixed_multipliers") : NULL;
+	char buf[256], *tok, *save = NULL;
+	int n = 0;
+	if (!s)
+		return 0;
+	snprintf(buf, sizeof buf, "%s", s);
+	for (tok = strtok_r(buf, " ,", &save); tok && n < max; tok = strtok_r(NULL, " ,", &save))
+		if (dl_parse_double(tok, &mu[n++]) != 0)
+			return dl_err_set(e, DL_EDATA, "%s: header fixed_multipliers = '%s': not a list of numbers",
+			                  dl_reader_name(L->hdr), s), -1;
+	return n;
+}
+
 /* Column name of entry q: "M_1_2" (1-based), or with a prefix "Mc_1_2". */
 static void entry_name(char *buf, size_t len, int n, int q, const char *suffix)
 {

@@ -89,6 +89,13 @@ int dl_ltv_mathieu(dl_ltv *L, double a, double q, double c, dl_err *e);
  * Fourier form (interpolation), so dl_ltv_eval works on both. */
 int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e);
 
+/* The multipliers theory fixes, from the header key fixed_multipliers
+ * ("1" or "1 -1", docs/ltv-format.md) of the stream L was read from or of
+ * one upstream of it (keys "in.fixed_multipliers", "in.in...."): up to max
+ * of them into mu.  Returns their count (0 without the key or a stream), or
+ * -1 with e filled (DL_EDATA) when the value is not a list of numbers. */
+int dl_ltv_fixed_multipliers(const dl_ltv *L, double *mu, int max, dl_err *e);
+
 /* Write the header keys of the form (ltv, ndof, omega, period, nsamples or
  * order), the columns line and the records.  form: "samples" or "fourier".
  * The caller writes its provenance before. */

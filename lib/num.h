@@ -1,9 +1,10 @@
-/* num.h: strict number parsing and round-trip number output.
+/* num.h: strict number parsing and round-trip number output (and the wall
+ * clock the timings in stream headers use).
  *
  * No tool calls setlocale(), so the process stays in the "C" locale and
  * strtod()/printf() use '.' whatever LANG or LC_NUMERIC say.  That is the
- * whole of our locale handling, and tests/cli.sh checks it with a comma
- * locale in the environment.
+ * whole of our locale handling, and tests/cli/simulate.sh and
+ * tests/cli/stft.sh check it with a comma locale in the environment.
  */
 #ifndef DL_NUM_H
 #define DL_NUM_H
@@ -31,5 +32,8 @@ int dl_format_double(char *buf, double x, int digits);
 /* Blanks (space, tab, CR, LF) off both ends of s, in place; returns the
  * first non-blank character. */
 char *dl_trim(char *s);
+
+/* Monotonic wall-clock time [s] (the timings tools report). */
+double dl_now(void);
 
 #endif

@@ -12,87 +12,67 @@
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_multiroots.h>
 
-/* The integrated state: u = (y, S), y = (q, qd) with delta carried as
- * delta_h = delta - delta0 (3-DOF), S the 2n x (2n+1) sensitivity of y to
- * (y(0), Tm), row-major. */
+/* Largest sizes: y = (q, qd), the sensitivity S of y to (y(0), Tm). */
+#define NY (2 * DL_MAX_DOF)
+#define NP (NY + 1)
+
+void dl_orbit_opts_default(dl_orbit_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->integ = (dl_integ_opts){.method = DL_CVODE_ADAMS, .rtol = 1e-12, .atol = 1e-15, .max_steps = 200000,
+	                           .h_max = 0, .erk_table = -1};
+	o->max_iter = 50;
+	o->tol = 1e-9;
+	o->accept = 1e-7;
+	o->angle_scale = 1e-4;
+}
+
+/* The integrated state: u = (y, S), y = (q, qd) as lib/state.h carries it
+ * (delta as delta_h = delta - delta0 in the 3-DOF model; the model copy
+ * has delta0_rate = 0, so the map is the same at every t), S the 2n x
+ * (2n+1) sensitivity of y to (y(0), Tm), row-major. */
 typedef struct {
 	const dl_model *m;
+	const dl_orbit_opts *opts;
+	dl_state_map map;
 	int n, N;            /* ndof, 2 ndof */
 	double Tm;
-	double scale[6];     /* natural size of each state component */
+	double scale[NY];    /* natural size of each state component */
 	double tscale;       /* of Tm */
 	dl_err *e;
 } shoot;
-
-static void u_to_q(const shoot *s, const double *y, double *q, double *qd)
-{
-	memcpy(q, y, s->n * sizeof *y);
-	memcpy(qd, y + s->n, s->n * sizeof *y);
-	if (s->n == 3)
-		q[1] += s->m->p.delta0;
-}
 
 /* qdd and its Jacobians: M dqdd = -Jq dq - Jqd dqd + e_phi dTm */
 static int accel_jac(const shoot *s, const double *q, const double *qd, double *qdd, double *Aq, double *Aqd,
                      double *ATm)
 {
-	int n = s->n;
-	double Jq[9], Jqd[9], M[9], r[3];
-	if (dl_model_accel(s->m, 0, q, qd, s->Tm, qdd, NULL) != 0)
+	int n = s->n, ipiv[DL_MAX_DOF];
+	double Jq[DL_MAX_DOF * DL_MAX_DOF], Jqd[DL_MAX_DOF * DL_MAX_DOF], M[DL_MAX_DOF * DL_MAX_DOF], r[DL_MAX_DOF];
+	double A[DL_MAX_DOF * DL_MAX_DOF], X[DL_MAX_DOF * NP];
+	double Tin = s->Tm - s->opts->c_in * qd[0];  /* the drive's torque on the input */
+	if (dl_model_accel(s->m, 0, q, qd, Tin, qdd, NULL) != 0)
 		return -1;
 	if (!Aq)
 		return 0;
-	dl_model_residual(s->m, 0, q, qd, qdd, s->Tm, r, Jq, Jqd, M);
-	/* solve M X = [-Jq | -Jqd | e_phi] by Gaussian elimination with partial
-	 * pivoting: n <= 3, called once per right-hand side evaluation. */
-	double B[3][7];
+	dl_model_residual(s->m, 0, q, qd, qdd, Tin, r, Jq, Jqd, M);
+	Jqd[0] += s->opts->c_in;  /* r_phi holds -Tin = -Tm + c_in dphi */
+	/* M X = [-Jq | -Jqd | e_phi], column-major for LAPACK */
 	for (int i = 0; i < n; i++) {
 		for (int j = 0; j < n; j++) {
-			B[i][j] = -Jq[i * n + j];
-			B[i][n + j] = -Jqd[i * n + j];
+			A[i + j * n] = M[i * n + j];
+			X[i + j * n] = -Jq[i * n + j];
+			X[i + (n + j) * n] = -Jqd[i * n + j];
 		}
-		B[i][2 * n] = i == 0 ? 1 : 0;
+		X[i + 2 * n * n] = i == 0 ? 1 : 0;
 	}
-	double A[3][3];
-	for (int i = 0; i < n; i++)
-		for (int j = 0; j < n; j++)
-			A[i][j] = M[i * n + j];
-	for (int k = 0; k < n; k++) {
-		int p = k;
-		for (int i = k + 1; i < n; i++)
-			if (fabs(A[i][k]) > fabs(A[p][k]))
-				p = i;
-		if (A[p][k] == 0)
-			return -1;
-		if (p != k) {
-			for (int j = 0; j < n; j++) {
-				double t = A[k][j]; A[k][j] = A[p][j]; A[p][j] = t;
-			}
-			for (int j = 0; j <= 2 * n; j++) {
-				double t = B[k][j]; B[k][j] = B[p][j]; B[p][j] = t;
-			}
-		}
-		for (int i = k + 1; i < n; i++) {
-			double f = A[i][k] / A[k][k];
-			for (int j = k; j < n; j++)
-				A[i][j] -= f * A[k][j];
-			for (int j = 0; j <= 2 * n; j++)
-				B[i][j] -= f * B[k][j];
-		}
-	}
-	for (int k = n - 1; k >= 0; k--)
-		for (int j = 0; j <= 2 * n; j++) {
-			double v = B[k][j];
-			for (int i = k + 1; i < n; i++)
-				v -= A[k][i] * B[i][j];
-			B[k][j] = v / A[k][k];
-		}
+	if (dl_eig_solve(n, 2 * n + 1, A, X, ipiv) != 0)
+		return -1;
 	for (int i = 0; i < n; i++) {
 		for (int j = 0; j < n; j++) {
-			Aq[i * n + j] = B[i][j];
-			Aqd[i * n + j] = B[i][n + j];
+			Aq[i * n + j] = X[i + j * n];
+			Aqd[i * n + j] = X[i + (n + j) * n];
 		}
-		ATm[i] = B[i][2 * n];
+		ATm[i] = X[i + 2 * n * n];
 	}
 	return 0;
 }
@@ -101,9 +81,10 @@ static int rhs(double t, const double *u, double *du, void *user)
 {
 	const shoot *s = user;
 	int n = s->n, N = s->N, P = N + 1;
-	double q[3], qd[3], qdd[3], Aq[9], Aqd[9], ATm[3];
+	double q[DL_MAX_DOF], qd[DL_MAX_DOF], qdd[DL_MAX_DOF], Aq[DL_MAX_DOF * DL_MAX_DOF], Aqd[DL_MAX_DOF * DL_MAX_DOF];
+	double ATm[DL_MAX_DOF];
 	(void)t;
-	u_to_q(s, u, q, qd);
+	dl_state_unpack(&s->map, 0, u, q, qd);
 	if (accel_jac(s, q, qd, qdd, Aq, Aqd, ATm) != 0)
 		return 1;
 	memcpy(du, u + n, n * sizeof *u);
@@ -128,13 +109,12 @@ static int rhs(double t, const double *u, double *du, void *user)
 static int period(shoot *s, double T, const double *y0, double *yT, double *ST)
 {
 	int N = s->N, P = N + 1, nu = N + N * P;
-	double u[6 + 6 * 7];
-	dl_integ_opts io = {DL_CVODE_ADAMS, 1e-12, 1e-15, 200000, 0, -1};
+	double u[NY + NY * NP];
 	memcpy(u, y0, N * sizeof *u);
 	memset(u + N, 0, N * P * sizeof *u);
 	for (int i = 0; i < N; i++)
 		u[N + i * P + i] = 1;
-	dl_integ *it = dl_integ_alloc(nu, rhs, s, 0, u, &io, s->e);
+	dl_integ *it = dl_integ_alloc(nu, rhs, s, 0, u, &s->opts->integ, s->e);
 	if (!it)
 		return -1;
 	int code = dl_integ_to_exact(it, T, u, s->e);
@@ -164,7 +144,7 @@ static int fdf(const gsl_vector *x, void *par, gsl_vector *f, gsl_matrix *J)
 	fparams *fp = par;
 	shoot *s = fp->s;
 	int N = s->N, P = N + 1;
-	double y0[6], yT[6], ST[6 * 7];
+	double y0[NY], yT[NY], ST[NY * NP];
 	unpack(s, x, y0);
 	s->Tm = gsl_vector_get(x, N - 1) * s->tscale;
 	if (period(s, fp->T, y0, yT, ST) != 0)
@@ -193,32 +173,40 @@ static int df_only(const gsl_vector *x, void *par, gsl_matrix *J)
 
 int dl_orbit_find(const dl_model *m, double Omega, int ns, dl_orbit *o, dl_err *e)
 {
-	return dl_orbit_find_from(m, Omega, ns, NULL, o, e);
+	return dl_orbit_find_from(m, Omega, ns, NULL, NULL, o, e);
 }
 
-int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *guess, dl_orbit *o, dl_err *e)
+int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *guess, const dl_orbit_opts *opts,
+                       dl_orbit *o, dl_err *e)
 {
 	dl_model mm = *m;
+	dl_orbit_opts dflt;
 	shoot s;
 	fparams fp;
 	int n = m->def->ndof, N = 2 * n, status, iter = 0;
-	gsl_error_handler_t *old = gsl_set_error_handler_off();
 
 	memset(o, 0, sizeof *o);
-	if (!(Omega > 0) || ns < 2)
-		return dl_err_set(e, DL_EUSAGE, "orbit: Omega = %g must be positive and ns = %d >= 2", Omega, ns);
+	if (!(Omega > 0) || ns < DL_ORBIT_MIN_SAMPLES)
+		return dl_err_set(e, DL_EUSAGE, "orbit: Omega = %g must be positive and ns = %d >= %d", Omega, ns,
+		                  DL_ORBIT_MIN_SAMPLES);
+	if (!opts) {
+		dl_orbit_opts_default(&dflt);
+		opts = &dflt;
+	}
 	mm.p.delta0_rate = 0;
 	s.m = &mm;
+	s.opts = opts;
+	dl_state_map_init(&s.map, &mm, 0);
 	s.n = n;
 	s.N = N;
 	s.e = e;
-	/* natural sizes: angle 1e-4 rad of fluctuation, its rate at the 2 Omega beat */
+	/* natural sizes: the angles' fluctuation, their rates at the 2 Omega beat */
 	for (int i = 0; i < n; i++) {
-		s.scale[i] = 1e-4;
-		s.scale[n + i] = 1e-4 * 2 * Omega;
+		s.scale[i] = opts->angle_scale;
+		s.scale[n + i] = opts->angle_scale * 2 * Omega;
 	}
 	s.scale[n] = Omega;  /* input speed */
-	s.tscale = 1 + fabs(m->p.Dg * Omega - m->p.TLc);
+	s.tscale = 1 + fabs((m->p.Dg + opts->c_in) * Omega - m->p.TLc);
 	fp.s = &s;
 	fp.T = M_PI / Omega;
 
@@ -233,21 +221,17 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 	/* initial guess: the steady spin, twist at the static value */
 	gsl_vector_set_zero(x);
 	gsl_vector_set(x, n - 1, Omega / s.scale[n]);           /* phid(0) */
-	if (n == 3)
-		gsl_vector_set(x, 1, m->p.twist0 / s.scale[2]);      /* twist(0) */
-	else
-		gsl_vector_set(x, 0, m->p.twist0 / s.scale[1]);
-	gsl_vector_set(x, N - 1, (m->p.Dg * Omega - m->p.TLc) / s.tscale);
+	gsl_vector_set(x, n - 2, m->p.twist0 / s.scale[n - 1]); /* twist(0), the last coordinate */
+	gsl_vector_set(x, N - 1, ((m->p.Dg + opts->c_in) * Omega - m->p.TLc) / s.tscale);
 	if (guess && guess->q && guess->n == n) {
 		/* continuation: the neighbour's initial state, rates scaled by the
 		 * speed ratio, and its torque */
-		double k = Omega / guess->Omega;
-		for (int i = 1; i < n; i++) {
-			double q = guess->q[i] - (n == 3 && i == 1 ? m->p.delta0 : 0);
-			gsl_vector_set(x, i - 1, q / s.scale[i]);
-		}
+		double k = Omega / guess->Omega, y0[NY];
+		dl_state_pack(&s.map, 0, guess->q, guess->qd, y0);
+		for (int i = 1; i < n; i++)
+			gsl_vector_set(x, i - 1, y0[i] / s.scale[i]);
 		for (int i = 0; i < n; i++)
-			gsl_vector_set(x, n - 1 + i, k * guess->qd[i] / s.scale[n + i]);
+			gsl_vector_set(x, n - 1 + i, k * y0[n + i] / s.scale[n + i]);
 		gsl_vector_set(x, N - 1, guess->Tm / s.tscale);
 	}
 	if ((status = gsl_multiroot_fdfsolver_set(sol, &F, x)) != GSL_SUCCESS) {
@@ -261,17 +245,15 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 		status = gsl_multiroot_fdfsolver_iterate(sol);
 		if (status)
 			break;
-		status = gsl_multiroot_test_residual(sol->f, 1e-9);
-	} while (status == GSL_CONTINUE && iter < 50);
+		status = gsl_multiroot_test_residual(sol->f, opts->tol);
+	} while (status == GSL_CONTINUE && iter < opts->max_iter);
 	{
 		double rmax = 0;
 		for (int i = 0; i < N; i++)
 			rmax = fmax(rmax, fabs(gsl_vector_get(sol->f, i)));
 		o->residual = rmax;
-		/* hybridsj may stop "without progress" once the residual is at the
-		 * integration noise floor (about 1e-10 scaled): accept that when it
-		 * is within 100 times the target; likewise at the iteration limit. */
-		if ((status == GSL_ENOPROG || status == GSL_ENOPROGJ || status == GSL_CONTINUE) && rmax < 1e-7)
+		/* stalled at the noise floor, or at the iteration limit (orbit.h) */
+		if ((status == GSL_ENOPROG || status == GSL_ENOPROGJ || status == GSL_CONTINUE) && rmax < opts->accept)
 			status = GSL_SUCCESS;
 		if (status != GSL_SUCCESS) {
 			code = dl_err_set(e, DL_ENUM,
@@ -283,7 +265,7 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 	}
 	o->iterations = iter;
 	{	/* monodromy at the solution */
-		double y0[6], yT[6], ST[6 * 7];
+		double y0[NY], yT[NY], ST[NY * NP];
 		int P = N + 1;
 		unpack(&s, sol->x, y0);
 		s.Tm = gsl_vector_get(sol->x, N - 1) * s.tscale;
@@ -291,11 +273,9 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 			code = e ? e->code : DL_ENUM;
 			goto out;
 		}
-		for (int i = 0; i < N; i++) {
+		for (int i = 0; i < N; i++)
 			for (int j = 0; j < N; j++)
 				o->Phi[i * N + j] = ST[i * P + j];
-			o->dyT_dTm[i] = ST[i * P + N];
-		}
 	}
 	o->n = n;
 	o->ns = ns;
@@ -311,24 +291,22 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 	o->qdd = o->qd + (size_t)ns * n;
 	{	/* sample the orbit at t_j = j T / ns (with the sensitivity columns
 		 * along: one right-hand side for both uses, cheap at n <= 3) */
-		double y0[6];
-		dl_integ_opts io = {DL_CVODE_ADAMS, 1e-12, 1e-15, 200000, 0, -1};
+		double y0[NY], uf[NY + NY * NP];
+		int P = N + 1;
 		unpack(&s, sol->x, y0);
 		s.Tm = o->Tm;
-		double uf[6 + 6 * 7];
-		int P = N + 1;
 		memcpy(uf, y0, N * sizeof *uf);
 		memset(uf + N, 0, N * P * sizeof *uf);
-		dl_integ *it = dl_integ_alloc(N + N * P, rhs, &s, 0, uf, &io, e);
+		dl_integ *it = dl_integ_alloc(N + N * P, rhs, &s, 0, uf, &opts->integ, e);
 		if (!it) {
 			code = e ? e->code : DL_ENUM;
 			goto out;
 		}
 		for (int j = 0; j < ns; j++) {
-			double t = o->T * j / ns, q[3], qd[3];
+			double t = o->T * j / ns, q[DL_MAX_DOF], qd[DL_MAX_DOF];
 			if (j > 0 && (code = dl_integ_to_exact(it, t, uf, e)) != DL_OK)
 				break;
-			u_to_q(&s, uf, q, qd);
+			dl_state_unpack(&s.map, 0, uf, q, qd);
 			memcpy(o->q + j * n, q, n * sizeof *q);
 			memcpy(o->qd + j * n, qd, n * sizeof *q);
 			dl_model_accel(&mm, 0, q, qd, o->Tm, o->qdd + j * n, NULL);
@@ -340,7 +318,6 @@ out:
 		gsl_multiroot_fdfsolver_free(sol);
 	if (x)
 		gsl_vector_free(x);
-	gsl_set_error_handler(old);
 	if (code != DL_OK)
 		dl_orbit_free(o);
 	return code;
@@ -356,7 +333,7 @@ void dl_orbit_ltv(const dl_model *m, const dl_orbit *o, int j, double *M, double
 {
 	dl_model mm = *m;
 	int n = o->n;
-	double r[3];
+	double r[DL_MAX_DOF];
 	mm.p.delta0_rate = 0;
 	dl_model_residual(&mm, 0, o->q + j * n, o->qd + j * n, o->qdd + j * n, o->Tm, r, K, C, M);
 	if (resid) {
@@ -369,7 +346,7 @@ void dl_orbit_ltv(const dl_model *m, const dl_orbit *o, int j, double *M, double
 int dl_orbit_multipliers(const dl_orbit *o, double _Complex *mu, double *speed_mu, double *max_mu, dl_err *e)
 {
 	int N = 2 * o->n, phase = -1, code;
-	double A[36] = {0};
+	double A[4 * DL_MAX_DOF * DL_MAX_DOF] = {0};
 	for (int i = 0; i < N; i++)  /* row-major -> column-major */
 		for (int j = 0; j < N; j++)
 			A[i + j * N] = o->Phi[i * N + j];
@@ -383,7 +360,7 @@ int dl_orbit_multipliers(const dl_orbit *o, double _Complex *mu, double *speed_m
 	for (int i = 0; i < N; i++) {
 		if (i == phase)
 			continue;
-		if (fabs(cimag(mu[i])) <= 1e-12 * cabs(mu[i]) && creal(mu[i]) > *speed_mu)
+		if (fabs(cimag(mu[i])) <= DL_ORBIT_REAL_TOL * cabs(mu[i]) && creal(mu[i]) > *speed_mu)
 			*speed_mu = creal(mu[i]);
 		*max_mu = fmax(*max_mu, cabs(mu[i]));
 	}
@@ -392,6 +369,7 @@ int dl_orbit_multipliers(const dl_orbit *o, double _Complex *mu, double *speed_m
 
 typedef struct {
 	const dl_model *m;
+	const dl_orbit_opts *opts;
 	dl_err *e;
 	int failed;
 } peak_ctx;
@@ -400,7 +378,7 @@ static double neg_torque(double W, void *user)
 {
 	peak_ctx *p = user;
 	dl_orbit o;
-	if (dl_orbit_find(p->m, W, 2, &o, p->e) != DL_OK) {
+	if (dl_orbit_find_from(p->m, W, DL_ORBIT_MIN_SAMPLES, NULL, p->opts, &o, p->e) != DL_OK) {
 		p->failed = 1;
 		return GSL_NAN;
 	}
@@ -411,10 +389,15 @@ static double neg_torque(double W, void *user)
 int dl_orbit_peak_torque(const dl_model *m, double W_lo, double W_hi, int ngrid, double *Tpk, double *Wpk,
                          dl_err *e)
 {
-	peak_ctx pc = {m, e, 0};
+	return dl_orbit_peak_torque_opts(m, NULL, W_lo, W_hi, ngrid, Tpk, Wpk, e);
+}
+
+int dl_orbit_peak_torque_opts(const dl_model *m, const dl_orbit_opts *opts, double W_lo, double W_hi, int ngrid,
+                              double *Tpk, double *Wpk, dl_err *e)
+{
+	peak_ctx pc = {m, opts, e, 0};
 	double best = -HUGE_VAL, Wb = W_lo, fb = 0, fl, fr;
 	int kb = 0, code = DL_OK;
-	gsl_error_handler_t *old;
 
 	if (ngrid < 3 || !(W_hi > W_lo) || !(W_lo > 0))
 		return dl_err_set(e, DL_EUSAGE, "orbit peak: want 0 < W_lo < W_hi and ngrid >= 3");
@@ -440,7 +423,6 @@ int dl_orbit_peak_torque(const dl_model *m, double W_lo, double W_hi, int ngrid,
 		int status, it = 0;
 		if (!s)
 			return dl_err_set(e, DL_ENOMEM, "orbit peak: out of memory");
-		old = gsl_set_error_handler_off();
 		fl = neg_torque(a, &pc);
 		fr = neg_torque(b, &pc);
 		if (pc.failed || gsl_min_fminimizer_set_with_values(s, &F, Wb, fb, a, fl, b, fr) != GSL_SUCCESS) {
@@ -457,13 +439,31 @@ int dl_orbit_peak_torque(const dl_model *m, double W_lo, double W_hi, int ngrid,
 			}
 			if (status)
 				break;
-			status = gsl_min_test_interval(gsl_min_fminimizer_x_lower(s), gsl_min_fminimizer_x_upper(s), 0, 1e-6);
-		} while (status == GSL_CONTINUE && it < 100);
+			status = gsl_min_test_interval(gsl_min_fminimizer_x_lower(s), gsl_min_fminimizer_x_upper(s), 0,
+			                               DL_ORBIT_PEAK_RTOL);
+		} while (status == GSL_CONTINUE && it < DL_ORBIT_PEAK_MAX_ITER);
 		*Wpk = gsl_min_fminimizer_x_minimum(s);
 		*Tpk = -gsl_min_fminimizer_f_minimum(s);
 	done:
 		gsl_min_fminimizer_free(s);
-		gsl_set_error_handler(old);
 	}
 	return code;
+}
+
+int dl_orbit_capture(const double *W, const double *Treq, long n, double Tm, long *ipeak, double *W_cap)
+{
+	long ic = -1;
+	*ipeak = 0;
+	for (long i = 1; i < n; i++)
+		if (Treq[i] > Treq[*ipeak])
+			*ipeak = i;
+	for (long i = 0; i < n && ic < 0; i++)
+		if (Treq[i] >= Tm)
+			ic = i;
+	if (ic < 0)
+		return DL_ORBIT_PASSES;
+	if (ic == 0)
+		return DL_ORBIT_BELOW_GRID;
+	*W_cap = W[ic - 1] + (Tm - Treq[ic - 1]) / (Treq[ic] - Treq[ic - 1]) * (W[ic] - W[ic - 1]);
+	return DL_ORBIT_CAPTURED;
 }

@@ -10,30 +10,55 @@
 
 #include "num.h"
 
-int dl_params_init(dl_params *p, const dl_param_spec *spec, int n, dl_err *e)
+int dl_params_init_tables(dl_params *p, const dl_param_table *t, int nt, dl_err *e)
 {
-	p->spec = spec;
-	p->n = n;
-	p->val = malloc(n * sizeof *p->val);
-	p->from = malloc(n * sizeof *p->from);
-	if (!p->val || !p->from) {
-		free(p->val);
-		free(p->from);
+	int n = 0, k = 0;
+	dl_param_spec *spec;
+	for (int i = 0; i < nt; i++)
+		n += t[i].n;
+	memset(p, 0, sizeof *p);
+	spec = malloc((n ? n : 1) * sizeof *spec);
+	p->val = malloc((n ? n : 1) * sizeof *p->val);
+	p->from = malloc((n ? n : 1) * sizeof *p->from);
+	if (!spec || !p->val || !p->from) {
+		free(spec);
+		dl_params_free(p);
 		return dl_err_set(e, DL_ENOMEM, "out of memory");
 	}
-	for (int i = 0; i < n; i++) {
-		p->val[i] = spec[i].def;
-		strcpy(p->from[i], "default");
-	}
+	for (int i = 0; i < nt; i++)
+		for (int j = 0; j < t[i].n; j++) {
+			for (int l = 0; l < k; l++)
+				if (strcmp(spec[l].key, t[i].spec[j].key) == 0) {
+					/* two modules claiming one key is a programming error */
+					free(spec);
+					dl_params_free(p);
+					return dl_err_set(e, DL_EUSAGE, "parameter '%s' is defined twice", t[i].spec[j].key);
+				}
+			spec[k] = t[i].spec[j];
+			p->val[k] = spec[k].def;
+			strcpy(p->from[k], "default");
+			k++;
+		}
+	p->spec = spec;
+	p->n = n;
 	return DL_OK;
+}
+
+int dl_params_init(dl_params *p, const dl_param_spec *spec, int n, dl_err *e)
+{
+	dl_param_table t = {spec, n};
+	return dl_params_init_tables(p, &t, 1, e);
 }
 
 void dl_params_free(dl_params *p)
 {
+	free((void *)p->spec);
 	free(p->val);
 	free(p->from);
+	p->spec = NULL;
 	p->val = NULL;
 	p->from = NULL;
+	p->n = 0;
 }
 
 int dl_params_index(const dl_params *p, const char *key)
@@ -60,11 +85,17 @@ static int range_error(const dl_param_spec *s, double v, const char *where, dl_e
 	                  s->unit[0] ? " " : "", s->unit);
 }
 
+static int unknown(const dl_params *p, const char *key, const char *where, int code, dl_err *e)
+{
+	const char *h = p->hint ? p->hint(key) : NULL;
+	return dl_err_set(e, code, "%s: unknown parameter '%s'%s%s", where, key, h ? ": " : "", h ? h : "");
+}
+
 int dl_params_set(dl_params *p, const char *key, double v, const char *from, dl_err *e)
 {
 	int i = dl_params_index(p, key);
 	if (i < 0)
-		return dl_err_set(e, DL_EUSAGE, "%s: unknown parameter '%s'", from, key);
+		return unknown(p, key, from, DL_EUSAGE, e);
 	if (!isfinite(v) || !in_range(&p->spec[i], v))
 		return range_error(&p->spec[i], v, from, e);
 	p->val[i] = v;
@@ -78,7 +109,7 @@ static int assign(dl_params *p, char *key, char *val, const char *where, int unk
 	double v;
 	int i = dl_params_index(p, key);
 	if (i < 0)
-		return dl_err_set(e, unknown_code, "%s: unknown parameter '%s'", where, key);
+		return unknown(p, key, where, unknown_code, e);
 	if (dl_parse_double(val, &v) != 0)
 		return dl_err_set(e, DL_EDATA, "%s: %s: '%s' is not a finite number", where, key, val);
 	if (!in_range(&p->spec[i], v))

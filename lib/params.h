@@ -30,13 +30,27 @@ typedef struct dl_param_spec {
 	const char *doc;    /* one line */
 } dl_param_spec;
 
-typedef struct dl_params {
+/* One module's table (the model's, a drive's). */
+typedef struct dl_param_table {
 	const dl_param_spec *spec;
+	int n;
+} dl_param_table;
+
+typedef struct dl_params {
+	const dl_param_spec *spec;  /* every table's entries, in order (owned) */
 	int n;
 	double *val;        /* n values, defaults first */
 	char (*from)[96];   /* where each value came from: "default", "file:line", "--set" */
+	/* For an unknown key: a hint to add to the message ("a key of drive
+	 * pid"), or NULL.  Set by the caller after init; may be NULL. */
+	const char *(*hint)(const char *key);
 } dl_params;
 
+/* The keys of several modules' tables in one set (a .par file may hold the
+ * model's and a drive's keys; a key no table has stays an error).  A key
+ * in two tables is refused. */
+int dl_params_init_tables(dl_params *p, const dl_param_table *t, int nt, dl_err *e);
+/* One table. */
 int dl_params_init(dl_params *p, const dl_param_spec *spec, int n, dl_err *e);
 void dl_params_free(dl_params *p);
 int dl_params_index(const dl_params *p, const char *key);

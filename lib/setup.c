@@ -23,21 +23,37 @@ int dl_setup_add_set(dl_setup *s, const char *kv, dl_err *e)
 	return DL_OK;
 }
 
-int dl_setup_option(dl_setup *s, int c, const char *arg, const char *prog, int *bad)
+int dl_setup_option(dl_setup *s, int c, const char *arg, dl_err *e)
 {
-	dl_err e = {0};
-	int code;
 	switch (c) {
 	case DL_OPT_MODEL: s->model = arg; return 1;
-	case 'p': code = dl_setup_add_pfile(s, arg, &e); break;
-	case 's': code = dl_setup_add_set(s, arg, &e); break;
+	case 'p': return dl_setup_add_pfile(s, arg, e) == DL_OK ? 1 : -1;
+	case 's': return dl_setup_add_set(s, arg, e) == DL_OK ? 1 : -1;
 	default: return 0;
 	}
-	if (code != DL_OK) {
-		fprintf(stderr, "%s: %s\n", prog, e.msg);
-		(*bad)++;
+}
+
+/* The hint for a key another drive takes (one run, one drive: a static is
+ * enough). */
+static const dl_drive_def *current_drive;
+static const char *drive_hint(const char *key)
+{
+	static char b[200];
+	size_t len = 0;
+	if (!dl_drive_owner(key))
+		return NULL;
+	len = snprintf(b, sizeof b, "a key of --drive");
+	for (int i = 0; i < DL_NDRIVES; i++) {
+		dl_param_table t[2];
+		int nt = dl_drive_param_tables(&dl_drive_defs[i], t), has = 0;
+		for (int k = 0; k < nt; k++)
+			for (int j = 0; j < t[k].n; j++)
+				has |= strcmp(t[k].spec[j].key, key) == 0;
+		if (has)
+			len += snprintf(b + len, sizeof b - len, " %s", dl_drive_defs[i].name);
 	}
-	return 1;
+	snprintf(b + len, sizeof b - len, "; this run's drive is %s", current_drive ? current_drive->name : "torque");
+	return b;
 }
 
 int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e)
@@ -48,8 +64,12 @@ int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e)
 
 	if (!def)
 		return dl_err_set(e, DL_EUSAGE, "--model %s: unknown model (2dof, 3dof)", name);
-	if ((code = dl_params_init(p, dl_model_param_spec, dl_model_nparams, e)) != DL_OK)
+	dl_param_table t[3] = {{dl_model_param_spec, dl_model_nparams}};
+	int nt = 1 + (s->drive ? dl_drive_param_tables(s->drive, t + 1) : 0);
+	if ((code = dl_params_init_tables(p, t, nt, e)) != DL_OK)
 		return code;
+	current_drive = s->drive;
+	p->hint = drive_hint;
 	for (int i = 0; i < s->npfile; i++)
 		if ((code = dl_params_load(p, s->pfile[i], e)) != DL_OK)
 			goto fail;

@@ -4,6 +4,7 @@
 #ifndef DL_SETUP_H
 #define DL_SETUP_H
 
+#include "drive.h"
 #include "model.h"
 #include "stream.h"
 
@@ -15,6 +16,7 @@ typedef struct dl_setup {
 	int npfile;
 	const char *set[DL_SETUP_MAX];     /* --set, in order */
 	int nset;
+	const dl_drive_def *drive;         /* its parameter keys join the model's; NULL: none */
 } dl_setup;
 
 /* Collect one option; DL_EUSAGE when there are too many. */
@@ -25,13 +27,14 @@ int dl_setup_add_set(dl_setup *s, const char *kv, dl_err *e);
  * option code DL_OPT_MODEL for --model (tools number their own from 256). */
 #define DL_OPT_MODEL 0x4d4f
 #define DL_SETUP_LONGOPTS {"model", 1, 0, DL_OPT_MODEL}, {"params", 1, 0, 'p'}, {"set", 1, 0, 's'}
-/* Handle getopt's c when it is one of those three: record it in s, on a
- * problem print "prog: message" and count it in *bad; returns 1 when c was
- * one of them (the caller then goes to the next option), 0 otherwise. */
-int dl_setup_option(dl_setup *s, int c, const char *arg, const char *prog, int *bad);
+/* A dl_cli_option_fn for those three: 1 when c was one of them and was
+ * recorded in s, -1 with e filled when refused, 0 when c is not one of
+ * them. */
+int dl_setup_option(dl_setup *s, int c, const char *arg, dl_err *e);
 
-/* Load files, then overrides, into p (initialised here; free with
- * dl_params_free) and build m.  Errors name file:line:key or --set. */
+/* Load files, then overrides, into p (initialised here with the model's
+ * keys and those of s->drive; free with dl_params_free) and build m.
+ * Errors name file:line:key or --set; a key of another drive says so. */
 int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e);
 
 /* "# model = 3dof", every parameter with where it came from, and the

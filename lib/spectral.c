@@ -194,7 +194,7 @@ void dl_detrend(double *x, int n, dl_detrend_kind kind)
 struct dl_stft {
 	dl_stft_opts o;
 	dl_fft *fft;
-	double *win;
+	double *win, *freq;
 	double scale, cg, enbw;
 	int nfreq;
 };
@@ -213,8 +213,8 @@ void dl_stft_opts_default(dl_stft_opts *o)
 
 int dl_stft_opts_check(dl_stft_opts *o, dl_err *e)
 {
-	if (o->nperseg < 1)
-		return dl_err_set(e, DL_EUSAGE, "--nperseg %d: must be at least 1", o->nperseg);
+	if (o->nperseg < 1 || o->nperseg > DL_STFT_MAX)
+		return dl_err_set(e, DL_EUSAGE, "--nperseg %d: want 1..%d", o->nperseg, DL_STFT_MAX);
 	if (o->noverlap < 0)
 		o->noverlap = o->nperseg / 8;
 	if (o->nfft == 0)
@@ -224,11 +224,35 @@ int dl_stft_opts_check(dl_stft_opts *o, dl_err *e)
 		                  o->noverlap, o->nperseg);
 	if (o->nfft < o->nperseg)
 		return dl_err_set(e, DL_EUSAGE, "--nfft %d: must be at least nperseg = %d", o->nfft, o->nperseg);
+	if (o->nfft > DL_STFT_MAX)
+		return dl_err_set(e, DL_EUSAGE, "--nfft %d: at most %d", o->nfft, DL_STFT_MAX);
 	if (o->db && o->mode != DL_MODE_PSD && o->mode != DL_MODE_MAGNITUDE)
 		return dl_err_set(e, DL_EUSAGE, "--db: only with --mode psd or magnitude, not %s",
 		                  name_of(mode_names, o->mode));
-	if (!(o->fs > 0) || !isfinite(o->fs))
-		return dl_err_set(e, DL_EUSAGE, "sample rate %g Hz: must be positive", o->fs);
+	if (!(o->fs >= 1 / DBL_MAX && o->fs <= DBL_MAX))  /* 1/fs finite too */
+		return dl_err_set(e, DL_EUSAGE, "sample rate %g Hz: want %g to %g Hz", o->fs, 1 / DBL_MAX, DBL_MAX);
+	return DL_OK;
+}
+
+static long nframes_of(const dl_stft_opts *o, long n)
+{
+	return n < o->nperseg ? 0 : (n - o->noverlap) / (o->nperseg - o->noverlap);
+}
+
+static double time_of(const dl_stft_opts *o, long j)
+{
+	return (0.5 * o->nperseg + (double)j * (o->nperseg - o->noverlap)) / o->fs;
+}
+
+int dl_stft_check_record(const dl_stft_opts *o, long n, double t0, const char *name, dl_err *e)
+{
+	long nf = nframes_of(o, n);
+	if (nf == 0)
+		return dl_err_set(e, DL_EDATA, "%s: %ld samples, fewer than one segment (nperseg = %d): "
+		                  "give a longer record or a smaller --nperseg", name, n, o->nperseg);
+	if (!isfinite(t0 + time_of(o, nf - 1)))
+		return dl_err_set(e, DL_ENUM, "%s: the time of frame %ld, t0 + %.3g s, overflows a double "
+		                  "(sample rate %g Hz)", name, nf, time_of(o, nf - 1), o->fs);
 	return DL_OK;
 }
 
@@ -242,7 +266,8 @@ dl_stft *dl_stft_alloc(const dl_stft_opts *o, dl_err *e)
 	s->o = *o;
 	s->nfreq = o->nfft / 2 + 1;
 	s->win = malloc((size_t)o->nperseg * sizeof *s->win);
-	if (!s->win) {
+	s->freq = malloc((size_t)s->nfreq * sizeof *s->freq);
+	if (!s->win || !s->freq) {
 		dl_stft_free(s);
 		return dl_err_set(e, DL_ENOMEM, "out of memory for a window of %d", o->nperseg), NULL;
 	}
@@ -254,8 +279,16 @@ dl_stft *dl_stft_alloc(const dl_stft_opts *o, dl_err *e)
 	for (int i = 0; i < o->nperseg; i++)
 		sw += s->win[i], sw2 += s->win[i] * s->win[i];
 	s->scale = o->scaling == DL_SCALING_DENSITY ? 1 / (o->fs * sw2) : 1 / (sw * sw);
-	s->cg = sw / o->nperseg;
-	s->enbw = o->nperseg * sw2 / (sw * sw);
+	if (!(s->scale > 0 && s->scale <= DBL_MAX)) {
+		dl_err_set(e, DL_ENUM, "sample rate %g Hz: the scale 1/(fs sum w^2) = %g is not a finite "
+		           "positive double", o->fs, s->scale);
+		dl_stft_free(s);
+		return NULL;
+	}
+	for (int k = 0; k < s->nfreq; k++)
+		s->freq[k] = dl_stft_freq(s, k);
+	s->cg = dl_window_cg(s->win, o->nperseg);
+	s->enbw = dl_window_enbw(s->win, o->nperseg);
 	memset(dl_fft_real(s->fft), 0, (size_t)o->nfft * sizeof(double));
 	return s;
 }
@@ -266,6 +299,7 @@ void dl_stft_free(dl_stft *s)
 		return;
 	dl_fft_free(s->fft);
 	free(s->win);
+	free(s->freq);
 	free(s);
 }
 
@@ -275,29 +309,32 @@ int dl_stft_width(const dl_stft *s) { return s->o.mode == DL_MODE_COMPLEX ? 2 : 
 const double *dl_stft_window(const dl_stft *s) { return s->win; }
 double dl_stft_cg(const dl_stft *s) { return s->cg; }
 double dl_stft_enbw(const dl_stft *s) { return s->enbw; }
-double dl_stft_scale(const dl_stft *s) { return s->scale; }
-
-long dl_stft_nframes(const dl_stft *s, long n)
-{
-	long step = s->o.nperseg - s->o.noverlap;
-	return n < s->o.nperseg ? 0 : (n - s->o.noverlap) / step;
-}
-
-double dl_stft_time(const dl_stft *s, long j)
-{
-	return (0.5 * s->o.nperseg + (double)j * (s->o.nperseg - s->o.noverlap)) / s->o.fs;
-}
+long dl_stft_nframes(const dl_stft *s, long n) { return nframes_of(&s->o, n); }
+double dl_stft_time(const dl_stft *s, long j) { return time_of(&s->o, j); }
 
 double dl_stft_freq(const dl_stft *s, int k)
 {
 	return k * s->o.fs / s->o.nfft;
 }
 
-void dl_stft_frame(dl_stft *s, const double *seg, double *out)
+const double *dl_stft_freqs(const dl_stft *s) { return s->freq; }
+
+/* DL_ENUM naming the first bin of v (width values a bin) not finite. */
+static int overflow(const dl_stft *s, const double *v, int width, dl_err *e)
 {
-	const int n = s->o.nperseg, nf = s->nfreq;
+	int k = 0;
+	while (k < s->nfreq * width - 1 && isfinite(v[k]))
+		k++;
+	return dl_err_set(e, DL_ENUM, "bin %d (%g Hz) overflows a double: scale the input down", k / width,
+	                  dl_stft_freq(s, k / width));
+}
+
+int dl_stft_frame(dl_stft *s, const double *seg, double *out, dl_err *e)
+{
+	const int n = s->o.nperseg, nf = s->nfreq, mode = s->o.mode;
 	const double *w = s->win, c = 0.5 * (n - 1);
 	double *in = dl_fft_real(s->fft), *X = dl_fft_cplx(s->fft), a, b;
+	int fin = 1;  /* every value finite: one compare a value in the loop that makes it (NaN fails it too) */
 
 	trend(seg, n, s->o.detrend, &a, &b);
 	if (b == 0)
@@ -309,41 +346,131 @@ void dl_stft_frame(dl_stft *s, const double *seg, double *out)
 	/* in[n..nfft) stays zero: set at alloc, r2c preserves its input */
 	dl_fft_exec(s->fft);
 
-	switch (s->o.mode) {
+	switch (mode) {
 	case DL_MODE_PSD: {
 		/* one-sided: double all but DC and, for even nfft, Nyquist */
 		const double S2 = 2 * s->scale;
-		for (int k = 0; k < nf; k++)
+		for (int k = 0; k < nf; k++) {
 			out[k] = S2 * (X[2 * k] * X[2 * k] + X[2 * k + 1] * X[2 * k + 1]);
+			fin &= out[k] <= DBL_MAX;
+		}
 		out[0] *= 0.5;
 		if (s->o.nfft % 2 == 0 && nf > 1)
 			out[nf - 1] *= 0.5;
-		if (s->o.db)
-			for (int k = 0; k < nf; k++)
-				out[k] = 10 * log10(fmax(out[k], DBL_MIN));
 		break;
 	}
 	case DL_MODE_MAGNITUDE: {
 		const double r = sqrt(s->scale);
-		for (int k = 0; k < nf; k++)
+		for (int k = 0; k < nf; k++) {
 			out[k] = r * hypot(X[2 * k], X[2 * k + 1]);
-		if (s->o.db)
-			for (int k = 0; k < nf; k++)
-				out[k] = 20 * log10(fmax(out[k], DBL_MIN));
+			fin &= out[k] <= DBL_MAX;
+		}
 		break;
 	}
 	case DL_MODE_ANGLE:
-		for (int k = 0; k < nf; k++)
+		for (int k = 0; k < nf; k++) {
+			fin &= (fabs(X[2 * k]) <= DBL_MAX) & (fabs(X[2 * k + 1]) <= DBL_MAX);
 			out[k] = atan2(X[2 * k + 1], X[2 * k]);
+		}
 		break;
 	case DL_MODE_COMPLEX: {
 		const double r = sqrt(s->scale);
-		for (int k = 0; k < 2 * nf; k++)
+		for (int k = 0; k < 2 * nf; k++) {
 			out[k] = r * X[k];
+			fin &= fabs(out[k]) <= DBL_MAX;
+		}
 		break;
 	}
 	}
+	if (!fin)  /* before --db's floor could hide a NaN */
+		return overflow(s, mode == DL_MODE_ANGLE ? X : out, mode == DL_MODE_ANGLE || mode == DL_MODE_COMPLEX ? 2 : 1,
+		                e);
+	if (s->o.db)
+		for (int k = 0; k < nf; k++)
+			out[k] = (mode == DL_MODE_PSD ? 10 : 20) * log10(fmax(out[k], DBL_MIN));
+	return DL_OK;
 }
+
+/* u as a factor: "(rad/s)" when it has an operator, "1" when empty. */
+static void unit_factor(const char *u, char *buf, size_t n)
+{
+	snprintf(buf, n, !*u ? "1" : strpbrk(u, "/*^ ") ? "(%s)" : "%s", u);
+}
+
+void dl_stft_columns(const dl_stft *s, const char *unit, char *cols, size_t ncols, char *dbref, size_t nref)
+{
+	const int dens = s->o.scaling == DL_SCALING_DENSITY, db = s->o.db;
+	const char *per = dens ? "/Hz" : "", *rt = dens ? "/Hz^0.5" : "";
+	char u[160];
+
+	unit_factor(unit, u, sizeof u);
+	dbref[0] = '\0';
+	switch (s->o.mode) {
+	case DL_MODE_PSD:
+		snprintf(cols, ncols, db ? "t[s] f[Hz] psd_db[dB]" : "t[s] f[Hz] psd[%s^2%s]", u, per);
+		if (db)
+			snprintf(dbref, nref, "1 %s^2%s", u, per);
+		break;
+	case DL_MODE_MAGNITUDE:
+		snprintf(cols, ncols, db ? "t[s] f[Hz] magnitude_db[dB]" : "t[s] f[Hz] magnitude[%s%s]", u, rt);
+		if (db)
+			snprintf(dbref, nref, "1 %s%s", u, rt);
+		break;
+	case DL_MODE_ANGLE: snprintf(cols, ncols, "t[s] f[Hz] angle[rad]"); break;
+	case DL_MODE_COMPLEX: snprintf(cols, ncols, "t[s] f[Hz] re[%s%s] im[%s%s]", u, rt, u, rt); break;
+	}
+}
+
+/* the scaling convention in words */
+static const char *convention(const dl_stft *s)
+{
+	const int dens = s->o.scaling == DL_SCALING_DENSITY;
+	switch (s->o.mode) {
+	case DL_MODE_PSD:
+		return dens ? "P = c|X|^2/(fs*sum(w^2)), c = 2 but 1 at DC and Nyquist; sum(P)*df = windowed mean square"
+		            : "P = c|X|^2/sum(w)^2, c = 2 but 1 at DC and Nyquist; a sine of amplitude A on a bin gives A^2/2";
+	case DL_MODE_ANGLE: return "arg X in (-pi, pi], X = sum_j x_j w_j exp(-2 pi i j k/nfft)";
+	default: return dens ? "sqrt(1/(fs*sum(w^2))) X, no one-sided doubling" : "X/sum(w), no one-sided doubling";
+	}
+}
+
+const char *dl_stft_meta(const dl_stft *s, long n, int i, char *val, size_t size)
+{
+	static const char *key[DL_STFT_NMETA] = {
+		"window", "nperseg", "noverlap", "nfft", "detrend", "scaling", "mode", "db", "coherent_gain",
+		"enbw_bins", "enbw_hz", "df", "nfreq", "nframes", "frame_time", "convention"};
+	const dl_stft_opts *o = &s->o;
+	char w[64];
+	double x = 0;
+
+	switch (i) {
+	case 0:
+		dl_window_format(&o->window, w, sizeof w);
+		snprintf(val, size, "%s (periodic, scipy sym=False)", w);
+		break;
+	case 1: snprintf(val, size, "%d", o->nperseg); break;
+	case 2: snprintf(val, size, "%d", o->noverlap); break;
+	case 3: snprintf(val, size, "%d", o->nfft); break;
+	case 4: snprintf(val, size, "%s", name_of(detrend_names, o->detrend)); break;
+	case 5: snprintf(val, size, "%s", name_of(scaling_names, o->scaling)); break;
+	case 6: snprintf(val, size, "%s", name_of(mode_names, o->mode)); break;
+	case 7: snprintf(val, size, "%d", o->db); break;
+	case 8: x = s->cg; break;
+	case 9: x = s->enbw; break;
+	case 10: x = s->enbw * o->fs / o->nperseg; break;
+	case 11: x = o->fs / o->nfft; break;
+	case 12: snprintf(val, size, "%d", s->nfreq); break;
+	case 13: snprintf(val, size, "%ld", nframes_of(o, n)); break;
+	case 14: snprintf(val, size, "t0 + (nperseg/2 + j*(nperseg-noverlap))/fs, as scipy"); break;
+	case 15: snprintf(val, size, "%s", convention(s)); break;
+	}
+	if (i >= 8 && i <= 11) {
+		dl_format_double(w, x, 17);
+		snprintf(val, size, "%s", w);
+	}
+	return key[i];
+}
+
 
 /* ---- peaks ---- */
 

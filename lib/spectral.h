@@ -82,17 +82,21 @@ void dl_detrend(double *x, int n, dl_detrend_kind kind);
 
 /* ---- STFT ---- */
 
+/* Largest nperseg and nfft: 2^28 samples is a 2 GiB segment buffer, and
+ * keeps every bin and byte count of a frame inside an int. */
+#define DL_STFT_MAX (1 << 28)
+
 typedef struct dl_stft_opts {
 	dl_window window;
-	int nperseg;    /* segment length, >= 1 */
+	int nperseg;    /* segment length, 1..DL_STFT_MAX */
 	int noverlap;   /* < nperseg; negative: nperseg/8 (scipy's default) */
-	int nfft;       /* >= nperseg; 0: nperseg */
+	int nfft;       /* nperseg..DL_STFT_MAX; 0: nperseg */
 	dl_detrend_kind detrend;
 	dl_scaling_kind scaling;
 	dl_mode_kind mode;
 	int db;         /* psd and magnitude only */
 	int effort;     /* FFTW planning, as dl_fft_alloc */
-	double fs;      /* sample rate, Hz, > 0 */
+	double fs;      /* sample rate, Hz, > 0 with 1/fs finite */
 } dl_stft_opts;
 
 /* hann, 2048, nperseg/8, nfft = nperseg, constant, density, psd, fs 1. */
@@ -103,7 +107,14 @@ int dl_stft_opts_check(dl_stft_opts *o, dl_err *e);
 
 typedef struct dl_stft dl_stft;
 
-/* Checked options in, plan made once.  NULL and e filled on failure. */
+/* A record of n samples from time t0 for options o (checked), from input
+ * name (for messages): DL_EDATA when it is shorter than one segment,
+ * DL_ENUM when the time of its last frame overflows a double. */
+int dl_stft_check_record(const dl_stft_opts *o, long n, double t0, const char *name, dl_err *e);
+
+/* Checked options in, plan made once.  NULL and e filled on failure
+ * (DL_ENUM when the scale S is not a finite positive double: a sample rate
+ * near the ends of the double range). */
 dl_stft *dl_stft_alloc(const dl_stft_opts *o, dl_err *e);
 void dl_stft_free(dl_stft *s);
 const dl_stft_opts *dl_stft_opts_of(const dl_stft *s);
@@ -112,14 +123,27 @@ int dl_stft_width(const dl_stft *s);          /* doubles per bin: 2 for complex,
 long dl_stft_nframes(const dl_stft *s, long n); /* segments in n samples (0 if n < nperseg) */
 double dl_stft_time(const dl_stft *s, long j);  /* centre of segment j after sample 0, s */
 double dl_stft_freq(const dl_stft *s, int k);   /* k fs / nfft, Hz */
+const double *dl_stft_freqs(const dl_stft *s);  /* the nfreq of them */
 const double *dl_stft_window(const dl_stft *s); /* nperseg values */
 double dl_stft_cg(const dl_stft *s);
 double dl_stft_enbw(const dl_stft *s);          /* bins of fs/nperseg */
-double dl_stft_scale(const dl_stft *s);         /* S above */
+/* The columns of the output for values in unit u (a column's unit, "" for
+ * none): "t[s] f[Hz] psd[u^2/Hz]" and the like (see the mode table above),
+ * and with --db the reference of 0 dB ("1 u^2/Hz") in dbref, "" without. */
+void dl_stft_columns(const dl_stft *s, const char *u, char *cols, size_t ncols, char *dbref, size_t nref);
+/* The header lines that describe s on a record of n samples, in order:
+ * window nperseg noverlap nfft detrend scaling mode db coherent_gain
+ * enbw_bins enbw_hz df nfreq nframes frame_time convention (the scaling
+ * convention in words).  Returns the key of line i < DL_STFT_NMETA and
+ * writes its value into val[0..size). */
+#define DL_STFT_NMETA 16
+const char *dl_stft_meta(const dl_stft *s, long n, int i, char *val, size_t size);
 
 /* One segment: seg[0..nperseg) (not modified) to out[0..nfreq*width),
- * bin-major, (re, im) pairs for complex. */
-void dl_stft_frame(dl_stft *s, const double *seg, double *out);
+ * bin-major, (re, im) pairs for complex.  DL_OK, or DL_ENUM when a value
+ * overflows a double (an input near the top of the double range; the angle
+ * of an overflowed transform counts too). */
+int dl_stft_frame(dl_stft *s, const double *seg, double *out, dl_err *e);
 
 /* ---- peaks and ridges ---- */
 

@@ -3,6 +3,7 @@
 #include "stream.h"
 
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -524,6 +525,9 @@ int dl_writer_finish(dl_writer *w, int code, dl_err *e)
 	int cc;
 	if (!w)
 		return code;
+	/* a stream on stdout cut short says so in-band, for its readers */
+	if (code != DL_OK && !w->tmp)
+		fprintf(w->f, "# FAILED: %s\n", e && e->msg[0] ? e->msg : "unknown error");
 	cc = dl_writer_close(w, code == DL_OK, &ce);
 	if (code == DL_OK && cc != DL_OK) {
 		if (e)
@@ -531,4 +535,234 @@ int dl_writer_finish(dl_writer *w, int code, dl_err *e)
 		return cc;
 	}
 	return code;
+}
+
+/* ---- spectrogram helpers: a column on a uniform grid, a column to pick,
+ * blocks of rows ---- */
+
+int dl_reader_series(dl_reader *r, int ix, int it, double tol, const char *fix, dl_series *s, dl_err *e)
+{
+	double row[DL_MAX_COLS], dt = 0;
+	const char *sep = fix ? ": " : "", *how = fix ? fix : "";
+	const int grid = it >= 0 && tol > 0;
+	long cap = 0;
+	int st, code;
+
+	memset(s, 0, sizeof *s);
+	while ((st = dl_reader_next(r, row, NULL, e)) == 1) {
+		if (s->n == cap) {
+			long nc = cap ? 2 * cap : 65536;
+			double *x = realloc(s->x, (size_t)nc * sizeof *x);
+			if (!x) {
+				code = dl_err_set(e, DL_ENOMEM, "%s: out of memory at %ld samples", r->name, s->n);
+				goto fail;
+			}
+			s->x = x;
+			cap = nc;
+		}
+		s->x[s->n] = row[ix];
+		if (it >= 0 && s->n == 0)
+			s->t0 = row[it];
+		else if (grid) {
+			/* the grid through t0 with the mean step of the records so far */
+			const double t = row[it];
+			if (s->n == 1 && !(t > s->t0)) {
+				code = dl_err_set(e, DL_EDATA, "%s:%ld: time %.17g does not increase (previous %.17g)%s%s",
+				                  r->name, r->rec_line, t, s->t0, sep, how);
+				goto fail;
+			}
+			if (s->n > 1 && fabs(t - (s->t0 + s->n * dt)) > tol * dt) {
+				code = dl_err_set(e, DL_EDATA, "%s:%ld: time %.17g is off the uniform grid (expected %.17g, "
+				                  "step %.6g s, tolerance %g of a step)%s%s", r->name, r->rec_line, t,
+				                  s->t0 + s->n * dt, dt, tol, sep, how);
+				goto fail;
+			}
+			dt = (t - s->t0) / s->n;
+			if (!(dt >= DBL_MIN)) {
+				code = dl_err_set(e, DL_EDATA, "%s:%ld: time step %.3g s is below the smallest normal "
+				                  "double (%.3g): no usable grid%s%s", r->name, r->rec_line, dt, DBL_MIN, sep, how);
+				goto fail;
+			}
+		}
+		s->n++;
+	}
+	if (st < 0) {
+		code = e ? e->code : DL_EDATA;
+		goto fail;
+	}
+	if (grid && s->n < 2) {
+		code = dl_err_set(e, DL_EDATA, "%s: %ld record%s: a time grid needs two%s%s", r->name, s->n,
+		                  s->n == 1 ? "" : "s", sep, how);
+		goto fail;
+	}
+	s->dt = grid ? dt : 0;
+	return DL_OK;
+fail:
+	dl_series_free(s);
+	return code;
+}
+
+void dl_series_free(dl_series *s)
+{
+	free(s->x);
+	memset(s, 0, sizeof *s);
+}
+
+int dl_reader_pick_col(const dl_reader *r, const char *name, int skip, const char *what, dl_err *e)
+{
+	char list[600];
+	size_t len = 0;
+	int ic = -1, n = 0;
+
+	if (name)
+		return dl_reader_find_col(r, name, e);
+	list[0] = '\0';
+	for (int i = 0; i < r->ncols; i++)
+		if (i != skip) {
+			if (len + 40 < sizeof list)
+				len += snprintf(list + len, sizeof list - len, "%s%s", len ? " " : "", r->col[i]);
+			ic = i;
+			n++;
+		}
+	if (n == 1)
+		return ic;
+	if (n == 0)
+		dl_err_set(e, DL_EDATA, "%s: no column besides '%s'", r->name, skip >= 0 ? r->col[skip] : "");
+	else
+		dl_err_set(e, DL_EUSAGE, "%s: choose %s (one of: %s)", r->name, what, list);
+	return -1;
+}
+
+struct dl_blocks {
+	dl_writer *w;
+	int ny, width, binary;
+	long nput;
+	double *y, *rec;   /* rec: one block of binary records */
+	char (*ystr)[32];  /* y formatted */
+	char *line;        /* one text row */
+};
+
+dl_blocks *dl_blocks_alloc(dl_writer *w, const double *y, int ny, int width, int binary, dl_err *e)
+{
+	dl_blocks *b = calloc(1, sizeof *b);
+
+	if (!b || !(b->y = malloc((size_t)ny * sizeof *b->y)) || !(b->ystr = malloc((size_t)ny * sizeof *b->ystr)) ||
+	    !(binary ? (void *)(b->rec = malloc((size_t)ny * (2 + width) * sizeof *b->rec))
+	             : (void *)(b->line = malloc((size_t)(2 + width) * 32 + 2)))) {
+		dl_blocks_free(b);
+		return dl_err_set(e, DL_ENOMEM, "out of memory for blocks of %d rows", ny), NULL;
+	}
+	b->w = w;
+	b->ny = ny;
+	b->width = width;
+	b->binary = binary;
+	memcpy(b->y, y, (size_t)ny * sizeof *y);
+	for (int k = 0; k < ny; k++)
+		dl_format_double(b->ystr[k], y[k], w->digits);
+	return b;
+}
+
+void dl_blocks_put(dl_blocks *b, double t, const double *v)
+{
+	const int wd = b->width;
+	if (b->binary) {
+		for (int k = 0; k < b->ny; k++) {
+			double *p = b->rec + (size_t)k * (2 + wd);
+			p[0] = t;
+			p[1] = b->y[k];
+			memcpy(p + 2, v + (size_t)k * wd, wd * sizeof *p);
+		}
+		fwrite(b->rec, sizeof *b->rec, (size_t)b->ny * (2 + wd), b->w->f);
+		return;
+	}
+	char ts[32], *line = b->line;
+	size_t lt = (size_t)dl_format_double(ts, t, b->w->digits);
+	if (b->nput++)
+		fputc('\n', b->w->f);
+	for (int k = 0; k < b->ny; k++) {
+		size_t n = lt, ly = strlen(b->ystr[k]);
+		memcpy(line, ts, lt);
+		line[n++] = ' ';
+		memcpy(line + n, b->ystr[k], ly);
+		n += ly;
+		for (int i = 0; i < wd; i++) {
+			line[n++] = ' ';
+			n += (size_t)dl_format_double(line + n, v[(size_t)k * wd + i], b->w->digits);
+		}
+		line[n++] = '\n';
+		fwrite(line, 1, n, b->w->f);
+	}
+}
+
+void dl_blocks_binary_header(dl_blocks *b, long bytes, long nblocks, const char *names)
+{
+	const long skip = (bytes + 600 + 511) / 512 * 512, nrec = 2 + b->width;
+	bytes += fprintf(b->w->f, "# binary = float64 in machine byte order, %ld per record: %s\n", nrec, names);
+	bytes += fprintf(b->w->f, "# binary_skip = %ld\n", skip);
+	bytes += fprintf(b->w->f, "# gnuplot = splot 'FILE' binary skip=%ld format=\"%%%ldfloat64\" record=%dx%ld "
+	                 "using 1:2:3 with pm3d\n", skip, nrec, b->ny, nblocks);
+	fprintf(b->w->f, "# %*s\n", (int)(skip - bytes - 3), "");
+}
+
+void dl_blocks_free(dl_blocks *b)
+{
+	if (!b)
+		return;
+	free(b->y);
+	free(b->rec);
+	free(b->ystr);
+	free(b->line);
+	free(b);
+}
+
+static int block_push(dl_block *b, const double *row)
+{
+	if (b->n == b->cap) {
+		int nc = b->cap ? 2 * b->cap : 1024;
+		double *y = realloc(b->y, (size_t)nc * sizeof *y), *v;
+		if (!y)
+			return -1;
+		b->y = y;
+		if (!(v = realloc(b->v, (size_t)nc * sizeof *v)))
+			return -1;
+		b->v = v;
+		b->cap = nc;
+	}
+	b->t = row[0];
+	b->y[b->n] = row[1];
+	b->v[b->n++] = row[2];
+	return 0;
+}
+
+int dl_reader_block(dl_reader *r, dl_block *b, dl_err *e)
+{
+	double row[DL_MAX_COLS];
+	int st, blank;
+
+	b->n = 0;
+	if (b->pending) {
+		b->pending = 0;
+		if (block_push(b, b->next) != 0)
+			return dl_err_set(e, DL_ENOMEM, "%s: out of memory", r->name), -1;
+	}
+	while ((st = dl_reader_next(r, row, &blank, e)) == 1) {
+		if (b->n && (blank || row[0] != b->t)) {
+			memcpy(b->next, row, sizeof b->next);
+			b->pending = 1;
+			return 1;
+		}
+		if (b->n && !(row[1] > b->y[b->n - 1]))
+			return dl_err_set(e, DL_EDATA, "%s:%ld: %s %.17g does not increase within the block",
+			                  r->name, r->rec_line, r->col[1], row[1]), -1;
+		if (block_push(b, row) != 0)
+			return dl_err_set(e, DL_ENOMEM, "%s: out of memory", r->name), -1;
+	}
+	return st < 0 ? -1 : b->n > 0;
+}
+
+void dl_block_free(dl_block *b)
+{
+	free(b->y);
+	free(b->v);
+	memset(b, 0, sizeof *b);
 }

@@ -96,8 +96,69 @@ FILE *dl_writer_file(dl_writer *w);
  * ok == 0: discard a -o file.  Frees w either way. */
 int dl_writer_close(dl_writer *w, int ok, dl_err *e);
 /* The single exit path of a tool: close w (NULL allowed) keeping the
- * output only when code is DL_OK; returns code, or the close's failure
- * (with e filled) when code was DL_OK and the final write failed. */
+ * output only when code is DL_OK (a stream on stdout cut short by a failure
+ * ends with the line "# FAILED: <e's message>"); returns code, or the
+ * close's failure (with e filled) when code was DL_OK and the final write
+ * failed. */
 int dl_writer_finish(dl_writer *w, int code, dl_err *e);
+
+/* ---- spectrogram helpers: a column on a uniform grid, a column to pick,
+ * blocks of rows (stft writes one block per frame, ridges reads them) ---- */
+
+/* One column of a stream in memory, with its time grid. */
+typedef struct dl_series {
+	double *x;   /* n samples (malloc'd: dl_series_free) */
+	long n;
+	double t0;   /* first time; 0 without a time column */
+	double dt;   /* step of the checked grid, s; 0 when not checked */
+} dl_series;
+
+/* Read the records left in r: column ix of each into s->x and, when it >= 0,
+ * column it as time (s->t0 its first value).  When tol > 0 the times must be
+ * a uniform grid: increasing, each within tol steps of the grid through the
+ * first time with the mean step of the records so far, at least two records,
+ * a step that is a normal double (a subnormal step leaves no tolerance and no
+ * finite rate); s->dt is then that mean step.  DL_OK, or DL_EDATA naming the
+ * line where the grid breaks, followed by ": fix" when fix is not NULL (what
+ * to try); s holds nothing on failure. */
+int dl_reader_series(dl_reader *r, int ix, int it, double tol, const char *fix, dl_series *s, dl_err *e);
+void dl_series_free(dl_series *s);
+
+/* The column called name; or, when name is NULL, the only column besides
+ * skip (-1: none skipped).  Returns its index, or -1 with e: DL_EDATA when
+ * there is no such column, DL_EUSAGE when several could be meant ("choose
+ * <what> (one of: a b)"). */
+int dl_reader_pick_col(const dl_reader *r, const char *name, int skip, const char *what, dl_err *e);
+
+/* Blocks of rows "t y_k v_k,0 .. v_k,width-1", k < ny, one block per
+ * dl_blocks_put, a blank line between blocks (gnuplot's scans): y is
+ * formatted once here (formatting is most of a spectrogram's write time).
+ * binary: float64 records (t, y_k, v_k...) in machine byte order instead,
+ * no blank lines.  w stays the caller's; write errors show at its close. */
+typedef struct dl_blocks dl_blocks;
+dl_blocks *dl_blocks_alloc(dl_writer *w, const double *y, int ny, int width, int binary, dl_err *e);
+void dl_blocks_put(dl_blocks *b, double t, const double *v);
+/* The binary form's last header lines, before the first block: what a
+ * record holds (names: its columns, "t f value"), "# binary_skip = S" and
+ * the gnuplot command that reads nblocks blocks, then a comment line that
+ * pads the header to S bytes, a multiple of 512 so that gnuplot's skip= is
+ * round.  bytes: the size of the header written so far. */
+void dl_blocks_binary_header(dl_blocks *b, long bytes, long nblocks, const char *names);
+void dl_blocks_free(dl_blocks *b);
+
+/* One block read back from a stream of three columns "t y v": the records
+ * up to a blank line or a change of t, y increasing within the block. */
+typedef struct dl_block {
+	double t;        /* column 0, the same on every row */
+	double *y, *v;   /* columns 1 and 2 of the n rows */
+	int n, cap;
+	double next[3];  /* the first record of the next block, once read */
+	int pending;
+} dl_block;
+
+/* Next block of r (which has three columns): 1 with a block in b, 0 at the
+ * end, -1 on error (e names file and line). */
+int dl_reader_block(dl_reader *r, dl_block *b, dl_err *e);
+void dl_block_free(dl_block *b);
 
 #endif

@@ -63,6 +63,17 @@ void diag(const char *fmt, ...)
 	putchar('\n');
 }
 
+void skip(const char *fmt, ...)
+{
+	va_list ap;
+	printf("ok %d # skip ", ++n_run);
+	va_start(ap, fmt);
+	vprintf(fmt, ap);
+	va_end(ap);
+	putchar('\n');
+	fflush(stdout);
+}
+
 int done_testing(void)
 {
 	printf("1..%d\n", n_run);

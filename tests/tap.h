@@ -9,6 +9,8 @@ int ok_near(double got, double want, double tol, const char *fmt, ...) __attribu
 /* relative: |got - want| <= rtol * |want| */
 int ok_rel(double got, double want, double rtol, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 void diag(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* One test point that was not run, with the reason (TAP "# skip"). */
+void skip(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 /* Print the plan "1..N" and return the exit status (0 when all passed). */
 int done_testing(void);
 

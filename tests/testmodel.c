@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "cli.h"
 #include "setup.h"
 
 dl_model test_model(const char *name, const char *pfile, const char *const *sets, int nset)
@@ -13,6 +14,7 @@ dl_model test_model(const char *name, const char *pfile, const char *const *sets
 	dl_model m;
 	dl_err e = {0};
 	char path[4096];
+	dl_init();  /* GSL's handler off, as every tool's start-up */
 	s.model = name;
 	if (pfile) {
 		const char *top = getenv("DL_TOP");

@@ -309,10 +309,11 @@ typedef struct {
 	int failed;
 } slope_ctx;
 
-static int slope_sink(double t, const double *y, const dl_model_aux *aux, void *user)
+static int slope_sink(const dl_sim_sample *smp, void *user)
 {
 	slope_ctx *s = user;
-	int cls = dl_crit_classifier_push(s->c, t, aux->thL, &s->err);
+	double t = smp->t;
+	int cls = dl_crit_classifier_push(s->c, t, smp->aux->thL, &s->err);
 	if (cls < 0) {
 		s->failed = 1;
 		return 1;

@@ -11,8 +11,8 @@
  *   s = (x, x'), s' = A(t) s, A = [0 I; -M^-1 K  -M^-1 C], period T = 2 pi/w.
  *   Monodromy Phi(T): Phi' = A Phi, Phi(0) = I, all 2n columns together, by
  *   Gauss-Legendre collocation (order 6, steps doubled until the estimated
- *   error is below rtol; Richardson-extrapolated) or by CVODE (--scheme cvode, the reference), stopped
- *   exactly at T.  Multipliers mu = eig Phi(T)
+ *   error is below rtol; Richardson-extrapolated) or by CVODE (--scheme
+ *   cvode, the reference), stopped exactly at T.  Multipliers mu = eig Phi(T)
  *   (LAPACK dgeev); exponents lambda = Log(mu)/T + i k w on the branch k
  *   whose Floquet mode's periodic part is dominated by its mean (column
  *   'dominance': that harmonic's energy share, 1 = pure); f_hz = Im lambda /
@@ -35,18 +35,15 @@
 #include "floquet.h"   /* before <complex.h>: integ.h names a parameter I */
 
 #include <complex.h>
-#include <getopt.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "ltv.h"
 #include "cli.h"
+#include "ltv.h"
 #include "num.h"
 #include "stream.h"
-
-static const char *prog = "floquet";
 
 #define MAX_FIXED 16
 
@@ -60,7 +57,7 @@ typedef struct {
 static void usage(FILE *f)
 {
 	fprintf(f,
-	        "usage: %s [options] [FILE]\n"
+	        "usage: floquet [options] [FILE]\n"
 	        "Floquet multipliers, exponents and natural frequencies of a periodic linear system.\n\n"
 	        "  --scheme NAME           gauss (default: Gauss-Legendre, order 6) or cvode (the reference)\n"
 	        "  --method NAME           cvode-adams (default), cvode-bdf, arkode-erk (implies --scheme cvode)\n"
@@ -75,149 +72,94 @@ static void usage(FILE *f)
 	        "  -h, --help              this text\n"
 	        "  --version               version\n\n"
 	        "Reads FILE or stdin (linearize or fourier-approx streams).\n"
-	        "Example: linearize --model mathieu --set a=1 --set q=0.5 | fourier-approx -n 4 | %s\n",
-	        prog, prog);
+	        "Example: linearize --model mathieu --set a=1 --set q=0.5 | fourier-approx -n 4 | floquet\n");
 }
 
-enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS, O_VERSION, O_SCHEME };
+enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS, O_SCHEME };
 
-static int parse(int argc, char **argv, options *o)
+static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
-	static const struct option lo[] = {
-		{"scheme", required_argument, 0, O_SCHEME},   {"method", required_argument, 0, O_METHOD},
-		{"rtol", required_argument, 0, O_RTOL},
-		{"atol", required_argument, 0, O_ATOL},       {"max-steps", required_argument, 0, O_MAXSTEPS},
-		{"mode-samples", required_argument, 0, O_MODES}, {"fixed", required_argument, 0, O_FIXED},
-		{"digits", required_argument, 0, O_DIGITS},   {"output", required_argument, 0, 'o'},
-		{"help", no_argument, 0, 'h'},                {"version", no_argument, 0, O_VERSION},
-		{0, 0, 0, 0}};
-	int c, bad = 0;
+	options *o = ctx;
 	long l;
 	double d;
-
-	memset(o, 0, sizeof *o);
-	dl_floquet_opts_default(&o->fo);
-	o->digits = 17;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":o:h", lo, NULL)) != -1) {
-		switch (c) {
-		case O_SCHEME:
-			if (dl_floquet_scheme_parse(optarg, &o->fo.scheme) != 0)
-				fprintf(stderr, "%s: --scheme %s: want gauss or cvode\n", prog, optarg), bad = 1;
-			break;
-		case O_METHOD:
-			if (dl_integ_method_parse(optarg, &o->fo.method) != 0)
-				fprintf(stderr, "%s: --method %s: want cvode-adams, cvode-bdf or arkode-erk\n", prog, optarg), bad = 1;
-			o->fo.scheme = DL_FLOQ_CVODE;
-			break;
-		case O_RTOL:
-		case O_ATOL:
-			if (dl_parse_double(optarg, &d) != 0 || !(d > 0) || d >= 1)
-				fprintf(stderr, "%s: --%s %s: want a tolerance in (0, 1)\n", prog, c == O_RTOL ? "rtol" : "atol",
-				        optarg), bad = 1;
-			else if (c == O_RTOL)
-				o->fo.rtol = o->fo.tol = d;   /* each scheme reads its own */
-			else
-				o->fo.atol = d;
-			break;
-		case O_MAXSTEPS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1)
-				fprintf(stderr, "%s: --max-steps %s: want a positive integer\n", prog, optarg), bad = 1;
-			else
-				o->fo.max_steps = l;
-			break;
-		case O_MODES:
-			if (dl_parse_long(optarg, &l) != 0 || l < 8 || l > 1 << 16 || (l & (l - 1)))
-				fprintf(stderr, "%s: --mode-samples %s: want a power of 2 in 8..65536\n", prog, optarg), bad = 1;
-			else
-				o->fo.nsamp = (int)l;
-			break;
-		case O_FIXED:
-			if (dl_parse_double(optarg, &d) != 0)
-				fprintf(stderr, "%s: --fixed %s: not a number\n", prog, optarg), bad = 1;
-			else if (o->nfixed == MAX_FIXED)
-				fprintf(stderr, "%s: --fixed: at most %d\n", prog, MAX_FIXED), bad = 1;
-			else
-				o->fixed[o->nfixed++] = d;
-			break;
-		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
-		case 'o': o->out = optarg; break;
-		case 'h': usage(stdout); exit(0);
-		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
-		case ':': fprintf(stderr, "%s: option %s needs a value\n", prog, argv[optind - 1]); bad = 1; break;
-		default: fprintf(stderr, "%s: unknown option %s\n", prog, argv[optind - 1]); bad = 1; break;
-		}
+	int i;
+	switch (c) {
+	case O_SCHEME:
+		if (dl_cli_choice("scheme", arg, dl_floquet_scheme_names, &i, e) != 0)
+			return -1;
+		o->fo.scheme = (dl_floquet_scheme)i;
+		return 1;
+	case O_METHOD:
+		if (dl_integ_method_parse(arg, &o->fo.method) != 0)
+			return dl_err_set(e, DL_EUSAGE, "--method %s: want cvode-adams, cvode-bdf or arkode-erk", arg), -1;
+		o->fo.scheme = DL_FLOQ_CVODE;
+		return 1;
+	case O_RTOL:
+	case O_ATOL:
+		if (dl_parse_double(arg, &d) != 0 || !(d > 0) || d >= 1)
+			return dl_err_set(e, DL_EUSAGE, "--%s %s: want a tolerance in (0, 1)", c == O_RTOL ? "rtol" : "atol",
+			                  arg), -1;
+		if (c == O_RTOL)
+			o->fo.rtol = o->fo.tol = d;   /* each scheme reads its own */
+		else
+			o->fo.atol = d;
+		return 1;
+	case O_MAXSTEPS: return dl_cli_long("max-steps", arg, 1, LONG_MAX, &o->fo.max_steps, e) == 0 ? 1 : -1;
+	case O_MODES:
+		if (dl_parse_long(arg, &l) != 0 || l < 8 || l > 1 << 16 || (l & (l - 1)))
+			return dl_err_set(e, DL_EUSAGE, "--mode-samples %s: want a power of 2 in 8..65536", arg), -1;
+		o->fo.nsamp = (int)l;
+		return 1;
+	case O_FIXED:
+		if (o->nfixed == MAX_FIXED)
+			return dl_err_set(e, DL_EUSAGE, "--fixed: at most %d", MAX_FIXED), -1;
+		if (dl_cli_double("fixed", arg, &d, e) != 0)
+			return -1;
+		o->fixed[o->nfixed++] = d;
+		return 1;
+	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
+	case 'o': o->out = arg; return 1;
+	case DL_OPT_END: return 1;
 	}
-	if (optind < argc)
-		o->in = argv[optind++];
-	if (optind < argc)
-		fprintf(stderr, "%s: one input file at most ('%s')\n", prog, argv[optind]), bad = 1;
-	if (bad)
-		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
-	return bad ? DL_EUSAGE : DL_OK;
+	return 0;
 }
 
-/* Header value of key, looked up also under the upstream prefixes "in.". */
-static const char *meta_up(const dl_reader *r, const char *key)
-{
-	char k[128];
-	for (int depth = 0; depth < 4; depth++) {
-		const char *v;
-		k[0] = '\0';
-		for (int i = 0; i < depth; i++)
-			strcat(k, "in.");
-		strcat(k, key);
-		if ((v = dl_reader_meta(r, k)))
-			return v;
-	}
-	return NULL;
-}
-
-/* Theory's multipliers: --fixed, then the input's list "1" or "1 -1". */
-static int fixed_list(const options *o, const dl_reader *r, double *mu, dl_err *e)
-{
-	int n = 0;
-	const char *s = meta_up(r, "fixed_multipliers");
-	for (int i = 0; i < o->nfixed; i++)
-		mu[n++] = o->fixed[i];
-	if (s) {
-		char buf[256], *tok, *save = NULL;
-		snprintf(buf, sizeof buf, "%s", s);
-		for (tok = strtok_r(buf, " ,", &save); tok && n < MAX_FIXED; tok = strtok_r(NULL, " ,", &save))
-			if (dl_parse_double(tok, &mu[n++]) != 0)
-				return dl_err_set(e, DL_EDATA, "%s: header fixed_multipliers = '%s': not a list of numbers",
-				                  dl_reader_name(r), s);
-	}
-	return n;
-}
+static const struct option longopts[] = {
+	{"scheme", 1, 0, O_SCHEME}, {"method", 1, 0, O_METHOD}, {"rtol", 1, 0, O_RTOL}, {"atol", 1, 0, O_ATOL}, {"max-steps", 1, 0, O_MAXSTEPS},
+	{"mode-samples", 1, 0, O_MODES}, {"fixed", 1, 0, O_FIXED}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
+	DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 
 int main(int argc, char **argv)
 {
-	options o;
+	options o = {.digits = 17};
+	const dl_cli_def cli = {"o:", longopts, usage, 0, 1, &o.in, NULL};
 	dl_err e = {0};
-	dl_ltv L;
-	dl_floquet F;
+	dl_ltv L = {0};
+	dl_floquet F = {0};
 	dl_writer *w = NULL;
 	double fixed[MAX_FIXED], tolmu;
-	int code, nfixed;
+	int code, nfixed, nhdr;
 
-	memset(&L, 0, sizeof L);
-	memset(&F, 0, sizeof F);
-	if ((code = parse(argc, argv, &o)) != DL_OK)
-		return code;
+	dl_cli_init("floquet");
+	dl_floquet_opts_default(&o.fo);
+	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
+		return code == DL_CLI_DONE ? 0 : code;
 	if ((code = dl_ltv_read(o.in, &L, &e)) != DL_OK)
 		goto out;
-	if ((nfixed = fixed_list(&o, L.hdr, fixed, &e)) < 0) {
-		code = DL_EDATA;
+	/* theory's multipliers: --fixed, then the input's */
+	memcpy(fixed, o.fixed, o.nfixed * sizeof *fixed);
+	if ((nhdr = dl_ltv_fixed_multipliers(&L, fixed + o.nfixed, MAX_FIXED - o.nfixed, &e)) < 0) {
+		code = e.code;
 		goto out;
 	}
+	nfixed = o.nfixed + nhdr;
 	if ((code = dl_floquet_compute(&L, &o.fo, &F, &e)) != DL_OK) {
 		dl_err_prefix(&e, "%s: monodromy over T = %.9g s", dl_reader_name(L.hdr), F.T);
 		if (code == DL_ENUM)
 			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg), " (try --method cvode-bdf, --scheme gauss or a looser --rtol)");
 		goto out;
 	}
-	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, dl_prog(), DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
@@ -266,9 +208,7 @@ int main(int argc, char **argv)
 		dl_writer_row(w, row, 8);
 	}
 out:
-	code = dl_writer_finish(w, code, &e);
-	if (code != DL_OK)
-		dl_err_print(prog, &e);
+	code = dl_cli_exit(w, code, &e);
 	dl_floquet_free(&F);
 	dl_ltv_free(&L);
 	return code;

@@ -22,18 +22,13 @@
  *   linearize --model 3dof -p datasets/params/supercritical.par --omega 200 \
  *     | fourier-approx --order 6 | floquet
  */
-#include <getopt.h>
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "ltv.h"
 #include "cli.h"
+#include "ltv.h"
 #include "num.h"
 #include "stream.h"
-
-static const char *prog = "fourier-approx";
 
 typedef struct {
 	long order;    /* -1: ns/2 */
@@ -44,7 +39,7 @@ typedef struct {
 static void usage(FILE *f)
 {
 	fprintf(f,
-	        "usage: %s [options] [FILE]\n"
+	        "usage: fourier-approx [options] [FILE]\n"
 	        "Fourier coefficients (order N) of a sampled periodic linear system (linearize's stream).\n\n"
 	        "  -n, --order N           truncation order (default 8; 'full': nsamples/2)\n"
 	        "  -v, --verbose           print the reconstruction error on stderr too\n"
@@ -52,67 +47,50 @@ static void usage(FILE *f)
 	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
 	        "  -h, --help              this text\n"
 	        "  --version               version\n\n"
-	        "Reads FILE or stdin.  Example: linearize --model mathieu --set q=1 | %s -n 4 | floquet\n",
-	        prog, prog);
+	        "Reads FILE or stdin.  Example: linearize --model mathieu --set q=1 | fourier-approx -n 4 | floquet\n");
 }
 
-enum { O_DIGITS = 256, O_VERSION };
+enum { O_DIGITS = 256 };
 
-static int parse(int argc, char **argv, options *o)
+static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
-	static const struct option lo[] = {
-		{"order", required_argument, 0, 'n'},   {"verbose", no_argument, 0, 'v'},
-		{"digits", required_argument, 0, O_DIGITS}, {"output", required_argument, 0, 'o'},
-		{"help", no_argument, 0, 'h'},          {"version", no_argument, 0, O_VERSION},
-		{0, 0, 0, 0}};
-	int c, bad = 0;
+	options *o = ctx;
 	long l;
-
-	memset(o, 0, sizeof *o);
-	o->order = 8;
-	o->digits = 17;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":n:vo:h", lo, NULL)) != -1) {
-		switch (c) {
-		case 'n':
-			if (strcmp(optarg, "full") == 0)
-				o->order = -1;
-			else if (dl_parse_long(optarg, &l) != 0 || l < 0 || l > 1 << 20)
-				fprintf(stderr, "%s: --order %s: want an integer >= 0 or 'full'\n", prog, optarg), bad = 1;
-			else
-				o->order = l;
-			break;
-		case 'v': o->verbose = 1; break;
-		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
-		case 'o': o->out = optarg; break;
-		case 'h': usage(stdout); exit(0);
-		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
-		case ':': fprintf(stderr, "%s: option %s needs a value\n", prog, argv[optind - 1]); bad = 1; break;
-		default: fprintf(stderr, "%s: unknown option %s\n", prog, argv[optind - 1]); bad = 1; break;
-		}
+	switch (c) {
+	case 'n':
+		if (strcmp(arg, "full") == 0)
+			o->order = -1;
+		else if (dl_parse_long(arg, &l) != 0 || l < 0 || l > 1 << 20)
+			return dl_err_set(e, DL_EUSAGE, "--order %s: want an integer in 0..%d or 'full'", arg, 1 << 20), -1;
+		else
+			o->order = l;
+		return 1;
+	case 'v': o->verbose = 1; return 1;
+	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
+	case 'o': o->out = arg; return 1;
+	case DL_OPT_END: return 1;
 	}
-	if (optind < argc)
-		o->in = argv[optind++];
-	if (optind < argc)
-		fprintf(stderr, "%s: one input file at most ('%s')\n", prog, argv[optind]), bad = 1;
-	if (bad)
-		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
-	return bad ? DL_EUSAGE : DL_OK;
+	return 0;
 }
+
+static const struct option longopts[] = {
+	{"order", 1, 0, 'n'}, {"verbose", 0, 0, 'v'}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
+	DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 
 int main(int argc, char **argv)
 {
 	static const char *const blk[4] = { "M", "C", "K", "f" };
-	options o;
+	options o = {.order = 8, .digits = 17};
+	const dl_cli_def cli = {"n:vo:", longopts, usage, 0, 1, &o.in, NULL};
 	dl_err e = {0};
-	dl_ltv L;
+	dl_ltv L = {0};
 	dl_writer *w = NULL;
 	double err[4], scale[4], relmax = 0;
 	int code;
 
-	memset(&L, 0, sizeof L);
-	if ((code = parse(argc, argv, &o)) != DL_OK)
-		return code;
+	dl_cli_init("fourier-approx");
+	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
+		return code == DL_CLI_DONE ? 0 : code;
 	if ((code = dl_ltv_read(o.in, &L, &e)) != DL_OK)
 		goto out;
 	if (!L.s) {
@@ -128,7 +106,7 @@ int main(int argc, char **argv)
 	if ((code = dl_ltv_fourier(&L, (int)o.order, &e)) != DL_OK)
 		goto out;
 	dl_ltv_recon_error(&L, err, scale);
-	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, dl_prog(), DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
@@ -145,15 +123,13 @@ int main(int argc, char **argv)
 		if (rel > relmax)
 			relmax = rel;
 		if (o.verbose)
-			fprintf(stderr, "%s: order %d: %s: max |error| %.3e (%.3e of max |%s| = %.6g)\n", prog, L.order, blk[b],
+			fprintf(stderr, "%s: order %d: %s: max |error| %.3e (%.3e of max |%s| = %.6g)\n", dl_prog(), L.order, blk[b],
 			        err[b], rel, blk[b], scale[b]);
 	}
 	dl_writer_meta_double(w, "recon_rel_max", relmax);
 	code = dl_ltv_write(w, &L, "fourier", &e);
 out:
-	code = dl_writer_finish(w, code, &e);
-	if (code != DL_OK)
-		dl_err_print(prog, &e);
+	code = dl_cli_exit(w, code, &e);
 	dl_ltv_free(&L);
 	return code;
 }

@@ -31,31 +31,25 @@
 
 #include <complex.h>
 #include <float.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 
+#include "cli.h"
 #include "hill.h"
 #include "ltv.h"
-#include "cli.h"
-#include "num.h"
 #include "stream.h"
-
-static const char *prog = "harmonic-balance";
 
 typedef struct {
 	dl_hill_opts ho;
-	int all, digits;
-	long compare;        /* > 0: convergence table up to H = compare */
+	int all, digits, haveH;
+	long compare;        /* > 0: convergence table up to H = compare - 1 */
 	const char *in, *out;
 } options;
 
 static void usage(FILE *f)
 {
 	fprintf(f,
-	        "usage: %s [options] [FILE]\n"
+	        "usage: harmonic-balance [options] [FILE]\n"
 	        "Natural frequencies of a periodic linear system by harmonic balance (Hill's method).\n\n"
 	        "  -H, --harmonics H       harmonics 0..H (default 8)\n"
 	        "  --seed-form             the seed's form: cos and sin of the base frequency only\n"
@@ -66,66 +60,44 @@ static void usage(FILE *f)
 	        "  -h, --help              this text\n"
 	        "  --version               version\n\n"
 	        "Reads FILE or stdin (linearize or fourier-approx streams).\n"
-	        "Example: linearize --model mathieu --set a=4.5 --set q=1 | %s --compare 10\n",
-	        prog, prog);
+	        "Example: linearize --model mathieu --set a=4.5 --set q=1 | harmonic-balance --compare 10\n");
 }
 
-enum { O_SEED = 256, O_ALL, O_COMPARE, O_DIGITS, O_VERSION };
+enum { O_SEED = 256, O_ALL, O_COMPARE, O_DIGITS };
 
-static int parse(int argc, char **argv, options *o)
+/* Highest harmonic accepted, a cap against typos: the pencil has 2 n (2H + 1)
+ * rows, 24006 for a 3-DOF system at H = 2000, hours of dggev. */
+#define HMAX 2000
+
+static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
-	static const struct option lo[] = {
-		{"harmonics", required_argument, 0, 'H'}, {"seed-form", no_argument, 0, O_SEED},
-		{"all", no_argument, 0, O_ALL},           {"compare", required_argument, 0, O_COMPARE},
-		{"digits", required_argument, 0, O_DIGITS}, {"output", required_argument, 0, 'o'},
-		{"help", no_argument, 0, 'h'},            {"version", no_argument, 0, O_VERSION},
-		{0, 0, 0, 0}};
-	int c, bad = 0, haveH = 0;
+	options *o = ctx;
 	long l;
-
-	memset(o, 0, sizeof *o);
-	o->ho.H = 8;
-	o->digits = 17;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":H:o:h", lo, NULL)) != -1) {
-		switch (c) {
-		case 'H':
-			if (dl_parse_long(optarg, &l) != 0 || l < 0 || l > 2000)
-				fprintf(stderr, "%s: --harmonics %s: want an integer 0..2000\n", prog, optarg), bad = 1;
-			else
-				o->ho.H = (int)l, haveH = 1;
-			break;
-		case O_SEED: o->ho.seed_form = 1; break;
-		case O_ALL: o->all = 1; break;
-		case O_COMPARE:
-			if (dl_parse_long(optarg, &l) != 0 || l < 0 || l > 2000)
-				fprintf(stderr, "%s: --compare %s: want an integer 0..2000\n", prog, optarg), bad = 1;
-			else
-				o->compare = l + 1;   /* + 1: 0 means off */
-			break;
-		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
-		case 'o': o->out = optarg; break;
-		case 'h': usage(stdout); exit(0);
-		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
-		case ':': fprintf(stderr, "%s: option %s needs a value\n", prog, argv[optind - 1]); bad = 1; break;
-		default: fprintf(stderr, "%s: unknown option %s\n", prog, argv[optind - 1]); bad = 1; break;
-		}
+	switch (c) {
+	case 'H': o->haveH = 1; return dl_cli_int("harmonics", arg, 0, HMAX, &o->ho.H, e) == 0 ? 1 : -1;
+	case O_SEED: o->ho.seed_form = 1; return 1;
+	case O_ALL: o->all = 1; return 1;
+	case O_COMPARE:
+		if (dl_cli_long("compare", arg, 0, HMAX, &l, e) != 0)
+			return -1;
+		o->compare = l + 1;   /* + 1: 0 means off */
+		return 1;
+	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
+	case 'o': o->out = arg; return 1;
+	case DL_OPT_END:
+		if (o->ho.seed_form && (o->haveH || o->compare))
+			return dl_err_set(e, DL_EUSAGE, "--seed-form has no H: drop --harmonics and --compare"), -1;
+		return 1;
 	}
-	if (o->ho.seed_form && (haveH || o->compare))
-		fprintf(stderr, "%s: --seed-form has no H: drop --harmonics and --compare\n", prog), bad = 1;
-	if (optind < argc)
-		o->in = argv[optind++];
-	if (optind < argc)
-		fprintf(stderr, "%s: one input file at most ('%s')\n", prog, argv[optind]), bad = 1;
-	if (bad)
-		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
-	return bad ? DL_EUSAGE : DL_OK;
+	return 0;
 }
+
+static const struct option longopts[] = {
+	{"harmonics", 1, 0, 'H'}, {"seed-form", 0, 0, O_SEED}, {"all", 0, 0, O_ALL}, {"compare", 1, 0, O_COMPARE},
+	{"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 
 static void header(dl_writer *w, const dl_ltv *L)
 {
-	dl_writer_meta(w, "tool", "%s", prog);
-	dl_writer_meta(w, "version", "%s", DL_VERSION);
 	dl_writer_meta_from(w, L->hdr, "in.");
 	dl_writer_meta(w, "in.file", "%s", dl_reader_name(L->hdr));
 	dl_writer_meta(w, "ndof", "%d", L->n);
@@ -155,7 +127,7 @@ static int eigenvalues(const options *o, const dl_ltv *L, dl_writer *w, dl_err *
 	dl_writer_columns(w, "re_mu im_mu abs_mu re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] k_dom central edge f_phys_hz[Hz]");
 	if (R.too_small)
 		fprintf(stderr, "%s: warning: H = %d is too small: %d physical eigenvalues (want %d), edge weight %.2g "
-		        "(want <= %.0e); raise --harmonics\n", prog, R.H, R.nphys, 2 * R.n, R.max_edge, DL_HILL_EDGE_TOL);
+		        "(want <= %.0e); raise --harmonics\n", dl_prog(), R.H, R.nphys, 2 * R.n, R.max_edge, DL_HILL_EDGE_TOL);
 	{
 		int cnt = o->all ? R.np : R.nphys;
 		for (int i = 0; i < cnt; i++) {
@@ -203,9 +175,7 @@ static int compare(const options *o, const dl_ltv *L, dl_writer *w, dl_err *e)
 			break;
 		}
 		for (int j = 0; j < F.n2; j++) {
-			double d = INFINITY;
-			for (int i = 0; i < R.nphys; i++)
-				d = fmin(d, cabs(F.lambda[j] - R.lambda[R.phys[i]]));
+			double d = cabs(F.lambda[j] - dl_hill_nearest(&R, F.lambda[j]));
 			err = fmax(err, d);
 			rel = fmax(rel, d / fmax(cabs(F.lambda[j]), DBL_MIN));
 		}
@@ -219,18 +189,19 @@ static int compare(const options *o, const dl_ltv *L, dl_writer *w, dl_err *e)
 
 int main(int argc, char **argv)
 {
-	options o;
+	options o = {.ho.H = 8, .digits = 17};
+	const dl_cli_def cli = {"H:o:", longopts, usage, 0, 1, &o.in, NULL};
 	dl_err e = {0};
-	dl_ltv L;
+	dl_ltv L = {0};
 	dl_writer *w = NULL;
 	int code;
 
-	memset(&L, 0, sizeof L);
-	if ((code = parse(argc, argv, &o)) != DL_OK)
-		return code;
+	dl_cli_init("harmonic-balance");
+	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
+		return code == DL_CLI_DONE ? 0 : code;
 	if ((code = dl_ltv_read(o.in, &L, &e)) != DL_OK)
 		goto out;
-	if (!(w = dl_writer_open(o.out, o.digits, &e))) {
+	if (!(w = dl_writer_open_tool(o.out, o.digits, dl_prog(), DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
@@ -239,9 +210,7 @@ int main(int argc, char **argv)
 	if (code != DL_OK)
 		dl_err_prefix(&e, "%s", dl_reader_name(L.hdr));
 out:
-	code = dl_writer_finish(w, code, &e);
-	if (code != DL_OK)
-		dl_err_print(prog, &e);
+	code = dl_cli_exit(w, code, &e);
 	dl_ltv_free(&L);
 	return code;
 }

@@ -29,37 +29,32 @@
  *   linearize --model mathieu --set a=1 --set q=0.5 --set c=0.1 \
  *     | fourier-approx --order 4 | floquet
  */
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
+#include "cli.h"
+#include "drive_ltv.h"
 #include "ltv.h"
 #include "model.h"
-#include "drive_ltv.h"
-#include "cli.h"
-#include "num.h"
 #include "params.h"
 #include "setup.h"
 #include "stream.h"
-
-static const char *prog = "linearize";
 
 typedef struct {
 	dl_setup setup;          /* --model, -p, --set (driveline and mathieu alike) */
 	double omega, torque;
 	int have_omega, have_torque;
+	int mathieu;             /* --model mathieu */
 	int orbit;               /* --about orbit: linearise about the periodic orbit */
-	long samples;
-	int digits;
+	int samples, digits;
 	const char *out;
 } options;
 
 static void usage(FILE *f)
 {
 	fprintf(f,
-	        "usage: %s --model mathieu|2dof|3dof [options]\n"
+	        "usage: linearize --model mathieu|2dof|3dof [options]\n"
 	        "The periodic linear model M(t)x'' + C(t)x' + K(t)x = f(t), sampled over one period.\n\n"
 	        "  --model NAME            mathieu, 2dof or 3dof (default 3dof)\n"
 	        "  -p, --params FILE       parameter file (several stack, later wins)\n"
@@ -74,86 +69,58 @@ static void usage(FILE *f)
 	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
 	        "  -h, --help              this text\n"
 	        "  --version               version\n\n"
-	        "Example: %s --model mathieu --set a=1 --set q=0.5 | fourier-approx --order 4 | floquet\n",
-	        prog, prog);
+	        "Example: linearize --model mathieu --set a=1 --set q=0.5 | fourier-approx --order 4 | floquet\n");
 }
 
-enum { O_FIRST = 256, O_OMEGA, O_TORQUE, O_SAMPLES, O_DIGITS, O_VERSION, O_ABOUT };
+enum { O_OMEGA = 256, O_TORQUE, O_SAMPLES, O_DIGITS, O_ABOUT };
 
-static int parse(int argc, char **argv, options *o)
+static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
-	static const struct option lo[] = {
-		DL_SETUP_LONGOPTS,                            {"omega", required_argument, 0, O_OMEGA},
-		{"torque", required_argument, 0, O_TORQUE},   {"samples", required_argument, 0, O_SAMPLES},
-		{"digits", required_argument, 0, O_DIGITS},   {"output", required_argument, 0, 'o'},
-		{"help", no_argument, 0, 'h'},                {"version", no_argument, 0, O_VERSION},
-		{"about", required_argument, 0, O_ABOUT},     {0, 0, 0, 0}};
-	int c, bad = 0;
-	long l;
+	options *o = ctx;
+	int r;
+	if ((r = dl_setup_option(&o->setup, c, arg, e)))
+		return r;
+	switch (c) {
+	case O_OMEGA: o->have_omega = 1; return dl_cli_positive("omega", arg, &o->omega, 1, e) == 0 ? 1 : -1;
+	case O_TORQUE: o->have_torque = 1; return dl_cli_double("torque", arg, &o->torque, e) == 0 ? 1 : -1;
+	case O_SAMPLES: return dl_cli_int("samples", arg, 2, 1 << 20, &o->samples, e) == 0 ? 1 : -1;
+	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
+	case O_ABOUT: return dl_cli_choice("about", arg, dl_drive_about_names, &o->orbit, e) == 0 ? 1 : -1;
+	case 'o': o->out = arg; return 1;
+	case DL_OPT_END:
+		if (!o->setup.model)
+			o->setup.model = "3dof";
+		o->mathieu = strcmp(o->setup.model, "mathieu") == 0;
+		if (o->mathieu && (o->have_omega || o->have_torque || o->orbit))
+			return dl_err_set(e, DL_EUSAGE, "--omega, --torque and --about are for the driveline models, not mathieu"), -1;
+		if (!o->mathieu && !dl_model_find(o->setup.model))
+			return dl_err_set(e, DL_EUSAGE, "--model %s: unknown model (mathieu, 2dof, 3dof)", o->setup.model), -1;
+		if (!o->mathieu && !o->have_omega)
+			return dl_err_set(e, DL_EUSAGE, "--model %s needs --omega RAD_S (the steady input speed)", o->setup.model), -1;
+		if (o->orbit && o->have_torque)
+			return dl_err_set(e, DL_EUSAGE, "--about orbit finds the torque, it is not given (drop --torque)"), -1;
+		return 1;
+	}
+	return 0;
+}
 
-	memset(o, 0, sizeof *o);
-	o->samples = 64;
-	o->digits = 17;
-	opterr = 0;
-	while ((c = getopt_long(argc, argv, ":p:s:o:h", lo, NULL)) != -1) {
-		if (dl_setup_option(&o->setup, c, optarg, prog, &bad))
-			continue;
-		switch (c) {
-		case O_OMEGA:
-			if (dl_parse_double(optarg, &o->omega) != 0 || !(o->omega > 0))
-				fprintf(stderr, "%s: --omega %s: want a positive speed in rad/s\n", prog, optarg), bad = 1;
-			o->have_omega = 1;
-			break;
-		case O_TORQUE:
-			if (dl_parse_double(optarg, &o->torque) != 0)
-				fprintf(stderr, "%s: --torque %s: not a number\n", prog, optarg), bad = 1;
-			o->have_torque = 1;
-			break;
-		case O_SAMPLES:
-			if (dl_parse_long(optarg, &l) != 0 || l < 2 || l > 1 << 20)
-				fprintf(stderr, "%s: --samples %s: want an integer 2..1048576\n", prog, optarg), bad = 1;
-			else
-				o->samples = l;
-			break;
-		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
-		case O_ABOUT:
-			if (strcmp(optarg, "steady") == 0)
-				o->orbit = 0;
-			else if (strcmp(optarg, "orbit") == 0)
-				o->orbit = 1;
-			else
-				fprintf(stderr, "%s: --about %s: want steady or orbit\n", prog, optarg), bad = 1;
-			break;
-		case 'o': o->out = optarg; break;
-		case 'h': usage(stdout); exit(0);
-		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
-		case ':': fprintf(stderr, "%s: option %s needs a value\n", prog, argv[optind - 1]); bad = 1; break;
-		default: fprintf(stderr, "%s: unknown option %s\n", prog, argv[optind - 1]); bad = 1; break;
-		}
-	}
-	if (optind < argc)
-		fprintf(stderr, "%s: unexpected argument '%s'\n", prog, argv[optind]), bad = 1;
-	if (!o->setup.model)
-		o->setup.model = "3dof";
-	if (strcmp(o->setup.model, "mathieu") == 0) {
-		if (o->have_omega || o->have_torque || o->orbit)
-			fprintf(stderr, "%s: --omega and --torque are for the driveline models, not mathieu\n", prog), bad = 1;
-	} else if (!dl_model_find(o->setup.model)) {
-		fprintf(stderr, "%s: --model %s: unknown model (mathieu, 2dof, 3dof)\n", prog, o->setup.model);
-		bad = 1;
-	} else if (!o->have_omega) {
-		fprintf(stderr, "%s: --model %s needs --omega RAD_S (the steady input speed)\n", prog, o->setup.model);
-		bad = 1;
-	}
-	if (bad)
-		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
-	return bad ? DL_EUSAGE : DL_OK;
+static const struct option longopts[] = {
+	DL_SETUP_LONGOPTS, {"omega", 1, 0, O_OMEGA}, {"torque", 1, 0, O_TORQUE}, {"samples", 1, 0, O_SAMPLES},
+	{"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'}, {"about", 1, 0, O_ABOUT}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
+static const dl_cli_def cli = {"p:s:o:", longopts, usage, 0, 0, NULL, NULL};
+
+/* The output, opened once the system is built: a failure before leaves
+ * no stream behind. */
+static int open_out(const options *o, dl_writer **w, dl_err *e)
+{
+	return (*w = dl_writer_open_tool(o->out, o->digits, dl_prog(), DL_VERSION, e)) ? DL_OK : e->code;
 }
 
 /* ---- Mathieu ---- */
 
-static int mathieu(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
+static int mathieu(const options *o, dl_ltv *L, dl_writer **wp, dl_err *e)
 {
+	dl_writer *w;
 	dl_params p;
 	int code;
 	double a, q, c;
@@ -169,9 +136,11 @@ static int mathieu(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
 	a = dl_params_get(&p, "a");
 	q = dl_params_get(&p, "q");
 	c = dl_params_get(&p, "c");
-	if ((code = dl_ltv_mathieu(L, a, q, c, e)) != DL_OK || (code = dl_ltv_alloc_samples(L, (int)o->samples, e)) != DL_OK)
+	if ((code = dl_ltv_mathieu(L, a, q, c, e)) != DL_OK ||
+	    (code = dl_ltv_alloc_samples(L, o->samples, e)) != DL_OK || (code = open_out(o, wp, e)) != DL_OK)
 		goto out;
 	dl_ltv_sample_fourier(L);
+	w = *wp;
 	dl_writer_meta(w, "model", "mathieu");
 	dl_writer_meta(w, "equation", "y'' + c y' + (a - 2 q cos 2t) y = 0");
 	dl_writer_meta_double(w, "a", a);
@@ -184,8 +153,9 @@ out:
 
 /* ---- driveline ---- */
 
-static int driveline(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
+static int driveline(const options *o, dl_ltv *L, dl_writer **wp, dl_err *e)
 {
+	dl_writer *w;
 	dl_params p;
 	dl_model m;
 	dl_drive_ltv_info d;
@@ -193,13 +163,14 @@ static int driveline(const options *o, dl_ltv *L, dl_writer *w, dl_err *e)
 
 	if ((code = dl_setup_model(&o->setup, &p, &m, e)) != DL_OK)
 		return code;
-	if ((code = dl_drive_ltv(&m, o->omega, o->have_torque ? o->torque : NAN, o->orbit, (int)o->samples, L, &d, e)) !=
-	    DL_OK)
+	if ((code = dl_drive_ltv(&m, o->omega, o->have_torque ? o->torque : NAN, o->orbit, o->samples, L, &d, e)) !=
+	    DL_OK || (code = open_out(o, wp, e)) != DL_OK)
 		goto out;
+	w = *wp;
 	dl_setup_write_header(w, &p, &m);
 	dl_writer_meta_double(w, "Omega", o->omega);
 	dl_writer_meta_double(w, "torque", d.Tm);
-	dl_writer_meta(w, "about", "%s", o->orbit ? "orbit" : "steady");
+	dl_writer_meta(w, "about", "%s", dl_drive_about_names[o->orbit]);
 	if (o->orbit) {
 		dl_writer_meta(w, "torque_from", "the periodic orbit at mean speed Omega (shooting)");
 		dl_writer_meta(w, "orbit_iterations", "%d", d.orbit_iterations);
@@ -221,29 +192,19 @@ out:
 
 int main(int argc, char **argv)
 {
-	options o;
+	options o = {.samples = 64, .digits = 17};
 	dl_err e = {0};
-	dl_ltv L;
+	dl_ltv L = {0};
 	dl_writer *w = NULL;
 	int code;
 
-	memset(&L, 0, sizeof L);
-	if ((code = parse(argc, argv, &o)) != DL_OK)
-		return code;
-	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
-		code = e.code;
-		goto out;
-	}
-	if (strcmp(o.setup.model, "mathieu") == 0)
-		code = mathieu(&o, &L, w, &e);
-	else
-		code = driveline(&o, &L, w, &e);
+	dl_cli_init("linearize");
+	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
+		return code == DL_CLI_DONE ? 0 : code;
+	code = o.mathieu ? mathieu(&o, &L, &w, &e) : driveline(&o, &L, &w, &e);
 	if (code == DL_OK)
 		code = dl_ltv_write(w, &L, "samples", &e);
-out:
-	code = dl_writer_finish(w, code, &e);
-	if (code != DL_OK)
-		dl_err_print(prog, &e);
+	code = dl_cli_exit(w, code, &e);
 	dl_ltv_free(&L);
 	return code;
 }

@@ -30,39 +30,50 @@
  *           --to 45 --points 200 --omega 300 > curve.txt
  */
 #include <complex.h>
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#include <unistd.h>
 
-#include "drive_ltv.h"
-#include "floquet.h"
-#include "hill.h"
 #include "cli.h"
+#include "drive_ltv.h"
 #include "num.h"
+#include "runopt.h"
 #include "setup.h"
 #include "stream.h"
-
-static const char *prog = "natfreq";
 
 typedef struct {
 	dl_setup setup;
 	int sweep_omega;        /* 0: delta0, 1: omega */
-	int have_sweep, orbit, hill, H, progress, digits;
+	int have_sweep, have_from, have_to, progress, digits;
 	double from, to, omega;
-	long points, samples;
-	int order;              /* Fourier order of the system, -1: all the samples allow */
-	dl_floquet_opts fo;
+	long points;
+	dl_drive_modes_opts mo; /* mo.fo.nsamp 0: chosen per point (lib/floquet's rule) */
 	const char *out;
 } options;
+
+/* Defaults: the seed gives no reference speed; 300 rad/s is inside the range
+ * where its spin-ups are captured (docs/ch4.md, "Which speed"). */
+#define DEFAULT_OMEGA 300
+#define DEFAULT_POINTS 50
+/* Caps against typos: a point costs about 5 ms (Floquet, 3-DOF), so
+ * MAX_POINTS is 1.4 hours; Hill's pencil, 2 ndof (2H + 1) rows, is 774 at
+ * MAX_H (a second of dggev; past H = 8 it loses accuracy, docs/ch4.md).  At
+ * least 4 samples hold the 2 Omega harmonic and its Nyquist term; mode
+ * samples are floquet's powers of 2 >= 8.  Looser than MAX_RTOL the
+ * monodromy has no digit left for the small damping exponents.  90 deg
+ * folds a Cardan joint's shafts onto each other. */
+#define MAX_POINTS 1000000
+#define MIN_SAMPLES 4
+#define MAX_SAMPLES (1 << 16)
+#define MAX_H 64
+#define MIN_MODE_SAMPLES 8
+#define MAX_RTOL 1e-3
+#define MAX_DELTA0_DEG 90
 
 static void usage(FILE *f)
 {
 	fprintf(f,
-	        "usage: %s --sweep delta0|omega --from A --to B [options]\n"
+	        "usage: natfreq --sweep delta0|omega --from A --to B [options]\n"
 	        "Natural frequencies and stability of the periodic linear model over a sweep.\n\n"
 	        "  --model 2dof|3dof       model (default 3dof)\n"
 	        "  -p, --params FILE       parameter file (several stack, later wins)\n"
@@ -83,150 +94,102 @@ static void usage(FILE *f)
 	        "  --digits N              significant digits (default 17)\n"
 	        "  --progress              progress on stderr\n"
 	        "  -o, --output FILE       write FILE instead of stdout\n"
-	        "  -h, --help, --version\n",
-	        prog);
+	        "  -h, --help, --version\n");
 }
 
-enum { O_FIRST = 256, O_ORDER, O_SWEEP, O_FROM, O_TO, O_POINTS, O_OMEGA, O_ABOUT, O_SAMPLES, O_SOLVER, O_MSAMP, O_RTOL,
-       O_DIGITS, O_PROGRESS, O_VERSION, O_SCHEME };
+enum { O_ORDER = 256, O_SWEEP, O_FROM, O_TO, O_POINTS, O_OMEGA, O_ABOUT, O_SAMPLES, O_SOLVER, O_MSAMP, O_RTOL,
+       O_DIGITS, O_PROGRESS, O_SCHEME };
 
-static int parse(int argc, char **argv, options *o)
+static const char *const sweep_names[] = {"delta0", "omega", NULL};
+
+/* The checks across options, after the last one. */
+static int finish(options *o, dl_err *e)
 {
-	static const struct option lo[] = {
-		DL_SETUP_LONGOPTS, {"sweep", 1, 0, O_SWEEP}, {"from", 1, 0, O_FROM}, {"to", 1, 0, O_TO},
-		{"points", 1, 0, O_POINTS}, {"omega", 1, 0, O_OMEGA}, {"about", 1, 0, O_ABOUT},
-		{"samples", 1, 0, O_SAMPLES}, {"order", 1, 0, O_ORDER}, {"solver", 1, 0, O_SOLVER}, {"mode-samples", 1, 0, O_MSAMP},
-		{"rtol", 1, 0, O_RTOL}, {"scheme", 1, 0, O_SCHEME}, {"digits", 1, 0, O_DIGITS}, {"progress", 0, 0, O_PROGRESS},
-		{"output", 1, 0, 'o'}, {"help", 0, 0, 'h'}, {"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
-	int c, bad = 0, have_from = 0, have_to = 0;
+	if (o->mo.order > o->mo.samples / 2)
+		dl_cli_usage("--order %d above samples/2 = %d", o->mo.order, o->mo.samples / 2);
+	if (!o->have_sweep || !o->have_from || !o->have_to)
+		return dl_err_set(e, DL_EUSAGE, "--sweep, --from and --to are required"), -1;
+	if (o->to < o->from)
+		return dl_err_set(e, DL_EUSAGE, "--to %g is below --from %g", o->to, o->from), -1;
+	if (o->sweep_omega && !(o->from > 0))
+		return dl_err_set(e, DL_EUSAGE, "a speed sweep needs --from > 0"), -1;
+	if (!o->sweep_omega && !(o->from >= 0 && o->to < MAX_DELTA0_DEG))
+		return dl_err_set(e, DL_EUSAGE, "delta0 must stay within [0, %d) deg", MAX_DELTA0_DEG), -1;
+	return 1;
+}
+
+static int option(int c, const char *arg, void *ctx, dl_err *e)
+{
+	options *o = ctx;
 	long l;
-
-	memset(o, 0, sizeof *o);
-	o->points = 50;
-	o->omega = 300;
-	o->samples = 64;
-	o->order = 16;
-	o->H = 8;
-	o->digits = 17;
-	dl_floquet_opts_default(&o->fo);
-	o->fo.nsamp = 0;  /* 0: chosen per point */
-	while ((c = getopt_long(argc, argv, "p:s:o:hH:", lo, NULL)) != -1) {
-		if (dl_setup_option(&o->setup, c, optarg, prog, &bad))
-			continue;
-		switch (c) {
-		case O_SWEEP:
-			o->have_sweep = 1;
-			if (!strcmp(optarg, "delta0"))
-				o->sweep_omega = 0;
-			else if (!strcmp(optarg, "omega"))
-				o->sweep_omega = 1;
-			else
-				fprintf(stderr, "%s: --sweep %s: want delta0 or omega\n", prog, optarg), bad++;
-			break;
-		case O_FROM:
-			if (dl_parse_double(optarg, &o->from) != 0)
-				fprintf(stderr, "%s: --from '%s': not a finite number\n", prog, optarg), bad++;
-			have_from = 1;
-			break;
-		case O_TO:
-			if (dl_parse_double(optarg, &o->to) != 0)
-				fprintf(stderr, "%s: --to '%s': not a finite number\n", prog, optarg), bad++;
-			have_to = 1;
-			break;
-		case O_POINTS:
-			if (dl_parse_long(optarg, &l) != 0 || l < 1 || l > 1000000)
-				fprintf(stderr, "%s: --points %s: want 1..1000000\n", prog, optarg), bad++;
-			else
-				o->points = l;
-			break;
-		case O_OMEGA:
-			if (dl_parse_double(optarg, &o->omega) != 0 || !(o->omega > 0))
-				fprintf(stderr, "%s: --omega %s: want a positive speed in rad/s\n", prog, optarg), bad++;
-			break;
-		case O_ABOUT:
-			if (!strcmp(optarg, "steady"))
-				o->orbit = 0;
-			else if (!strcmp(optarg, "orbit"))
-				o->orbit = 1;
-			else
-				fprintf(stderr, "%s: --about %s: want steady or orbit\n", prog, optarg), bad++;
-			break;
-		case O_SAMPLES:
-			if (dl_parse_long(optarg, &l) != 0 || l < 4 || l > 1 << 16)
-				fprintf(stderr, "%s: --samples %s: want 4..65536\n", prog, optarg), bad++;
-			else
-				o->samples = l;
-			break;
-		case O_ORDER:
-			if (dl_parse_long(optarg, &l) != 0 || l < -1 || l > 1 << 15)
-				fprintf(stderr, "%s: --order %s: want -1 or 0..32768\n", prog, optarg), bad++;
-			else
-				o->order = (int)l;
-			break;
-		case O_SOLVER:
-			if (!strcmp(optarg, "floquet"))
-				o->hill = 0;
-			else if (!strcmp(optarg, "hill"))
-				o->hill = 1;
-			else
-				fprintf(stderr, "%s: --solver %s: want floquet or hill\n", prog, optarg), bad++;
-			break;
-		case 'H':
-			if (dl_parse_long(optarg, &l) != 0 || l < 0 || l > 64)
-				fprintf(stderr, "%s: -H %s: want 0..64\n", prog, optarg), bad++;
-			else
-				o->H = (int)l;
-			break;
-		case O_MSAMP:
-			if (dl_parse_long(optarg, &l) != 0 || l < 8 || (l & (l - 1)) || l > 1 << 16)
-				fprintf(stderr, "%s: --mode-samples %s: want a power of 2, 8..65536\n", prog, optarg), bad++;
-			else
-				o->fo.nsamp = (int)l;
-			break;
-		case O_RTOL:
-			if (dl_parse_double(optarg, &o->fo.rtol) != 0 || !(o->fo.rtol >= 1e-15 && o->fo.rtol < 1e-3))
-				fprintf(stderr, "%s: --rtol %s: want 1e-15 .. 1e-3\n", prog, optarg), bad++;
-			o->fo.tol = o->fo.rtol;
-			break;
-		case O_SCHEME:
-			if (dl_floquet_scheme_parse(optarg, &o->fo.scheme) != 0)
-				fprintf(stderr, "%s: --scheme %s: want gauss or cvode\n", prog, optarg), bad++;
-			break;
-		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
-		case O_PROGRESS: o->progress = 1; break;
-		case 'o': o->out = optarg; break;
-		case 'h': usage(stdout); exit(0);
-		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
-		default: bad++; break;
-		}
+	int r;
+	if ((r = dl_setup_option(&o->setup, c, arg, e)))
+		return r;
+	switch (c) {
+	case O_SWEEP: o->have_sweep = 1; return dl_cli_choice("sweep", arg, sweep_names, &o->sweep_omega, e) == 0 ? 1 : -1;
+	case O_FROM: o->have_from = 1; return dl_cli_double("from", arg, &o->from, e) == 0 ? 1 : -1;
+	case O_TO: o->have_to = 1; return dl_cli_double("to", arg, &o->to, e) == 0 ? 1 : -1;
+	case O_POINTS: return dl_cli_long("points", arg, 1, MAX_POINTS, &o->points, e) == 0 ? 1 : -1;
+	case O_OMEGA: return dl_cli_positive("omega", arg, &o->omega, 1, e) == 0 ? 1 : -1;
+	case O_ABOUT: return dl_cli_choice("about", arg, dl_drive_about_names, &o->mo.about_orbit, e) == 0 ? 1 : -1;
+	case O_SAMPLES: return dl_cli_int("samples", arg, MIN_SAMPLES, MAX_SAMPLES, &o->mo.samples, e) == 0 ? 1 : -1;
+	case O_ORDER: return dl_cli_int("order", arg, -1, MAX_SAMPLES / 2, &o->mo.order, e) == 0 ? 1 : -1;
+	case O_SOLVER: return dl_cli_choice("solver", arg, dl_drive_solver_names, &o->mo.hill, e) == 0 ? 1 : -1;
+	case 'H':
+		if (dl_parse_long(arg, &l) != 0 || l < 0 || l > MAX_H)
+			return dl_err_set(e, DL_EUSAGE, "-H %s: want an integer in 0..%d", arg, MAX_H), -1;
+		o->mo.H = (int)l;
+		return 1;
+	case O_MSAMP:
+		if (dl_parse_long(arg, &l) != 0 || l < MIN_MODE_SAMPLES || (l & (l - 1)) || l > MAX_SAMPLES)
+			return dl_err_set(e, DL_EUSAGE, "--mode-samples %s: want a power of 2, %d..%d", arg, MIN_MODE_SAMPLES,
+			                  MAX_SAMPLES), -1;
+		o->mo.fo.nsamp = (int)l;
+		return 1;
+	case O_RTOL:
+		if (dl_cli_double("rtol", arg, &o->mo.fo.rtol, e) != 0)
+			return -1;
+		if (!(o->mo.fo.rtol >= DL_RTOL_MIN && o->mo.fo.rtol < MAX_RTOL))
+			return dl_err_set(e, DL_EUSAGE, "--rtol %s: want %g .. %g", arg, DL_RTOL_MIN, MAX_RTOL), -1;
+		o->mo.fo.tol = o->mo.fo.rtol;   /* each scheme reads its own */
+		return 1;
+	case O_SCHEME:
+		if (dl_cli_choice("scheme", arg, dl_floquet_scheme_names, &r, e) != 0)
+			return -1;
+		o->mo.fo.scheme = (dl_floquet_scheme)r;
+		return 1;
+	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
+	case O_PROGRESS: o->progress = 1; return 1;
+	case 'o': o->out = arg; return 1;
+	case DL_OPT_END: return finish(o, e);
 	}
-	if (optind < argc)
-		fprintf(stderr, "%s: unexpected argument '%s'\n", prog, argv[optind]), bad++;
-	if (!o->have_sweep || !have_from || !have_to)
-		fprintf(stderr, "%s: --sweep, --from and --to are required\n", prog), bad++;
-	else if (o->to < o->from)
-		fprintf(stderr, "%s: --to %g is below --from %g\n", prog, o->to, o->from), bad++;
-	else if (o->sweep_omega && !(o->from > 0))
-		fprintf(stderr, "%s: a speed sweep needs --from > 0\n", prog), bad++;
-	else if (!o->sweep_omega && !(o->from >= 0 && o->to < 90))
-		fprintf(stderr, "%s: delta0 must stay within [0, 90) deg\n", prog), bad++;
-	if (o->order > o->samples / 2)
-		fprintf(stderr, "%s: --order %d above samples/2 = %ld\n", prog, o->order, o->samples / 2), bad++;
-	if (bad)
-		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
-	return bad ? DL_EUSAGE : DL_OK;
+	return 0;
 }
 
-static double now(void)
+static const struct option longopts[] = {
+	DL_SETUP_LONGOPTS, {"sweep", 1, 0, O_SWEEP}, {"from", 1, 0, O_FROM}, {"to", 1, 0, O_TO},
+	{"points", 1, 0, O_POINTS}, {"omega", 1, 0, O_OMEGA}, {"about", 1, 0, O_ABOUT}, {"samples", 1, 0, O_SAMPLES},
+	{"order", 1, 0, O_ORDER}, {"solver", 1, 0, O_SOLVER}, {"mode-samples", 1, 0, O_MSAMP}, {"rtol", 1, 0, O_RTOL},
+	{"scheme", 1, 0, O_SCHEME},
+	{"digits", 1, 0, O_DIGITS}, {"progress", 0, 0, O_PROGRESS}, {"output", 1, 0, 'o'}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
+static const dl_cli_def cli = {"p:s:o:H:", longopts, usage, 0, 0, NULL, NULL};
+
+static void header(dl_writer *w, const options *o, const dl_params *par, const dl_model *m)
 {
-	struct timespec ts;
-	clock_gettime(CLOCK_MONOTONIC, &ts);
-	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+	dl_setup_write_header(w, par, m);
+	dl_writer_meta(w, "sweep", "%s", sweep_names[o->sweep_omega]);
+	dl_writer_meta_double(w, "from", o->from);
+	dl_writer_meta_double(w, "to", o->to);
+	dl_writer_meta(w, "points", "%ld", o->points);
+	if (!o->sweep_omega)
+		dl_writer_meta_double(w, "Omega", o->omega);
+	dl_drive_modes_header(w, &o->mo);
+	dl_writer_columns(w, "delta0_deg[deg] Omega[rad/s] re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] abs_mu[1] weight[1]");
 }
 
 int main(int argc, char **argv)
 {
-	options o;
+	options o = {.points = DEFAULT_POINTS, .omega = DEFAULT_OMEGA, .digits = 17};
 	dl_params par = {0};
 	dl_model m;
 	dl_err e = {0};
@@ -234,94 +197,46 @@ int main(int argc, char **argv)
 	double t_build = 0, t_integ = 0, t_eig = 0;
 	int code;
 
-	if ((code = parse(argc, argv, &o)) != DL_OK)
-		return code;
-	if ((code = dl_setup_model(&o.setup, &par, &m, &e)) != DL_OK) {
-		dl_err_print(prog, &e);
-		return code;
-	}
-	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
+	dl_cli_init("natfreq");
+	dl_drive_modes_opts_default(&o.mo);
+	o.mo.fo.nsamp = 0;  /* 0: chosen per point */
+	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
+		return code == DL_CLI_DONE ? 0 : code;
+	if ((code = dl_setup_model(&o.setup, &par, &m, &e)) != DL_OK)
+		return dl_cli_exit(NULL, code, &e);
+	if (!(w = dl_writer_open_tool(o.out, o.digits, dl_prog(), DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
-	dl_setup_write_header(w, &par, &m);
-	dl_writer_meta(w, "sweep", "%s", o.sweep_omega ? "omega" : "delta0");
-	dl_writer_meta_double(w, "from", o.from);
-	dl_writer_meta_double(w, "to", o.to);
-	dl_writer_meta(w, "points", "%ld", o.points);
-	if (!o.sweep_omega)
-		dl_writer_meta_double(w, "Omega", o.omega);
-	dl_writer_meta(w, "about", "%s", o.orbit ? "orbit" : "steady");
-	dl_writer_meta(w, "solver", "%s", o.hill ? "hill" : "floquet");
-	if (o.hill)
-		dl_writer_meta(w, "harmonics", "%d", o.H);
-	else {
-		dl_writer_meta(w, "scheme", "%s", dl_floquet_scheme_name(o.fo.scheme));
-		dl_writer_meta_double(w, "rtol", o.fo.scheme == DL_FLOQ_CVODE ? o.fo.rtol : o.fo.tol);
-	}
-	dl_writer_meta(w, "samples", "%ld", o.samples);
-	dl_writer_meta(w, "order", "%d", o.order < 0 ? (int)(o.samples / 2) : o.order);
-	dl_writer_columns(w, "delta0_deg[deg] Omega[rad/s] re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] abs_mu[1] weight[1]");
+	header(w, &o, &par, &m);
 	for (long i = 0; i < o.points && code == DL_OK; i++) {
 		double x = o.points == 1 ? o.from : o.from + (o.to - o.from) * i / (o.points - 1);
-		double d0 = o.sweep_omega ? m.p.delta0 * 180 / M_PI : x, W = o.sweep_omega ? x : o.omega, T, t0;
+		double d0 = o.sweep_omega ? m.p.delta0 * 180 / M_PI : x, W = o.sweep_omega ? x : o.omega;
 		dl_model mi = m;
-		dl_ltv L;
+		dl_drive_modes r;
 		mi.p.delta0 = d0 * M_PI / 180;
-		t0 = now();
-		if ((code = dl_drive_ltv(&mi, W, NAN, o.orbit, (int)o.samples, &L, NULL, &e)) != DL_OK ||
-		    (code = dl_ltv_fourier(&L, o.order, &e)) != DL_OK) {
-			dl_ltv_free(&L);
-			dl_err_prefix(&e, "delta0 = %g deg, Omega = %g rad/s", d0, W);
-			break;
-		}
-		t_build += now() - t0;
-		T = dl_ltv_period(&L);
-		if (i)
+		code = dl_drive_modes_at(&mi, W, &o.mo, &r, &e);
+		t_build += r.secs_build;
+		t_integ += r.secs_integ;
+		t_eig += r.secs_eig;
+		if (code == DL_OK && i)
 			dl_writer_blank(w, 1);
-		if (o.hill) {
-			dl_hill R;
-			dl_hill_opts ho = {o.H, 0};
-			t0 = now();
-			code = dl_hill_compute(&L, &ho, &R, &e);
-			t_eig += now() - t0;
-			for (int k = 0; code == DL_OK && k < R.nphys; k++) {
-				double complex lam = R.lambda[R.phys[k]];
-				double row[7] = {d0, W, creal(lam), cimag(lam), cimag(lam) / (2 * M_PI), exp(creal(lam) * T),
-				                 R.central[R.phys[k]]};
-				dl_writer_row(w, row, 7);
-			}
-			dl_hill_free(&R);
-		} else {
-			dl_floquet F;
-			dl_floquet_opts fo = o.fo;
-			if (fo.nsamp == 0)
-				fo.nsamp = dl_floquet_mode_samples(L.omega, DL_FLOQUET_F_MAX_HZ);
-			code = dl_floquet_compute(&L, &fo, &F, &e);
-			t_integ += F.secs_integ;
-			t_eig += F.secs_eig;
-			for (int k = 0; code == DL_OK && k < F.n2; k++) {
-				double row[7] = {d0, W, creal(F.lambda[k]), cimag(F.lambda[k]), cimag(F.lambda[k]) / (2 * M_PI),
-				                 cabs(F.mu[k]), F.dominance[k]};
-				dl_writer_row(w, row, 7);
-			}
-			dl_floquet_free(&F);
+		for (int k = 0; code == DL_OK && k < r.count; k++) {
+			double complex lam = r.mode[k].lambda;
+			double row[7] = {d0, W, creal(lam), cimag(lam), cimag(lam) / (2 * M_PI), r.mode[k].abs_mu, r.mode[k].weight};
+			dl_writer_row(w, row, 7);
 		}
-		dl_ltv_free(&L);
+		dl_drive_modes_free(&r);
 		if (code != DL_OK)
 			dl_err_prefix(&e, "delta0 = %g deg, Omega = %g rad/s", d0, W);
 		if (o.progress)
-			fprintf(stderr, "%s: point %ld of %ld\n", prog, i + 1, o.points);
+			fprintf(stderr, "%s: point %ld of %ld\n", dl_prog(), i + 1, o.points);
 	}
 	if (code == DL_OK)
 		dl_writer_comment(w, "time per point: system %.3g s, integration %.3g s, eigen %.3g s", t_build / o.points,
 		                  t_integ / o.points, t_eig / o.points);
-	else
-		dl_writer_comment(w, "FAILED: %s", e.msg);
 out:
-	code = dl_writer_finish(w, code, &e);
-	if (code != DL_OK)
-		dl_err_print(prog, &e);
+	code = dl_cli_exit(w, code, &e);
 	dl_params_free(&par);
 	return code;
 }

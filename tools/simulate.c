@@ -24,21 +24,15 @@
  *   simulate -p datasets/params/supercritical.par --set delta0_deg=15 \
  *            --torque 31.168 --t-end 60 | stft -c dthetaL > spec.txt
  */
-#include <getopt.h>
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 #include <unistd.h>
 
 #include "cli.h"
-#include "num.h"
 #include "runopt.h"
 #include "setup.h"
 #include "sim.h"
 #include "stream.h"
-
-static const char *prog = "simulate";
 
 typedef struct {
 	dl_setup setup;
@@ -50,7 +44,7 @@ typedef struct {
 static void usage(FILE *f)
 {
 	fprintf(f,
-	        "usage: %s [options]\n"
+	        "usage: simulate [options]\n"
 	        "Time response of the torque-driven misaligned Cardan driveline.\n\n"
 	        "  --model 2dof|3dof       model (default 3dof)\n"
 	        "  -p, --params FILE       parameter file (several stack, later wins)\n"
@@ -71,116 +65,84 @@ static void usage(FILE *f)
 	        "  --progress              progress on stderr (default when stderr is a terminal)\n"
 	        "  -o, --output FILE       write to FILE (default stdout)\n"
 	        "  -h, --help, --version\n"
-	        "Parameters: see docs/model.md and datasets/params/*.par.\n",
-	        prog);
+	        "Parameters: see docs/model.md and datasets/params/*.par.\n");
 }
 
-enum { O_FIRST = 256, O_DINIT, O_DIGITS, O_STATS, O_PROGRESS, O_VERSION };
+enum { O_DIGITS = 256, O_STATS, O_PROGRESS };
 
-static int parse(int argc, char **argv, options *o)
+static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
-	static const struct option lo[] = {
-		DL_SETUP_LONGOPTS, DL_RUNOPT_LONGOPTS, {"method", 1, 0, DL_OPT_METHOD},
-		{"delta-init-deg", 1, 0, O_DINIT}, {"digits", 1, 0, O_DIGITS}, {"stats", 0, 0, O_STATS},
-		{"progress", 0, 0, O_PROGRESS}, {"output", 1, 0, 'o'}, {"help", 0, 0, 'h'},
-		{"version", 0, 0, O_VERSION}, {0, 0, 0, 0}};
-	int c, bad = 0;
-	double v;
-
-	memset(o, 0, sizeof *o);
-	o->digits = 17;
-	dl_runopt_default(&o->run);
-	o->run.sim.progress = isatty(2);
-	o->run.sim.prog = prog;
-	while ((c = getopt_long(argc, argv, "p:s:o:h", lo, NULL)) != -1) {
-		if (dl_setup_option(&o->setup, c, optarg, prog, &bad) ||
-		    dl_runopt_option(&o->run, c, optarg, prog, &bad))
-			continue;
-		switch (c) {
-		case O_DINIT:
-			if (dl_cli_double(prog, "delta-init-deg", optarg, &v, &bad) == 0) {
-				if (!(fabs(v) < 90))
-					fprintf(stderr, "%s: --delta-init-deg %s: must be within (-90, 90)\n", prog, optarg), bad++;
-				o->run.sim.delta_init = v * M_PI / 180;
-			}
-			break;
-		case O_DIGITS: dl_cli_digits(prog, optarg, &o->digits, &bad); break;
-		case O_STATS: o->stats = 1; break;
-		case O_PROGRESS: o->run.sim.progress = 1; break;
-		case 'o': o->out = optarg; break;
-		case 'h': usage(stdout); exit(0);
-		case O_VERSION: printf("%s %s\n", prog, DL_VERSION); exit(0);
-		default: bad++; break;
-		}
+	options *o = ctx;
+	int r;
+	if ((r = dl_setup_option(&o->setup, c, arg, e)) || (r = dl_runopt_option(&o->run, c, arg, e)))
+		return r;
+	switch (c) {
+	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
+	case O_STATS: o->stats = 1; return 1;
+	case O_PROGRESS: o->run.sim.progress = dl_cli_progress; return 1;
+	case 'o': o->out = arg; return 1;
+	case DL_OPT_END: return 1;
 	}
-	if (optind < argc)
-		fprintf(stderr, "%s: unexpected argument '%s'\n", prog, argv[optind]), bad++;
-	dl_runopt_finish(&o->run, prog, &bad);
-	if (o->run.sim.t_end * o->run.sim.rate > 1e9)
-		fprintf(stderr, "%s: --t-end times --rate is over 1e9 samples\n", prog), bad++;
-	if (bad)
-		fprintf(stderr, "%s: try '%s --help'\n", prog, prog);
-	return bad ? DL_EUSAGE : DL_OK;
+	return 0;
 }
+
+static const struct option longopts[] = {
+	DL_SETUP_LONGOPTS, DL_RUNOPT_LONGOPTS, {"method", 1, 0, DL_OPT_METHOD}, {"digits", 1, 0, O_DIGITS},
+	{"stats", 0, 0, O_STATS}, {"progress", 0, 0, O_PROGRESS}, {"output", 1, 0, 'o'}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
+static const dl_cli_def cli = {"p:s:o:", longopts, usage, 0, 0, NULL, NULL};
 
 typedef struct {
 	dl_writer *w;
 	const dl_model *m;
-	const dl_sim_opts *o;
-	double row[32];
+	int ncols;
+	double row[DL_NCOLS_ALL];
 } sink_ctx;
 
-static int sink(double t, const double *y, const dl_model_aux *aux, void *user)
+static int sink(const dl_sim_sample *smp, void *user)
 {
 	sink_ctx *s = user;
-	dl_sim_row(s->m, s->o, t, y, aux, s->row);
-	dl_writer_row(s->w, s->row, dl_sim_ncols());
+	dl_sim_row(s->m, smp, s->row);
+	dl_writer_row(s->w, s->row, s->ncols);
 	return 0;
 }
 
 int main(int argc, char **argv)
 {
-	options o;
+	options o = {.digits = 17};
 	dl_params par = {0};
 	dl_model m;
 	dl_err e = {0};
 	dl_writer *w = NULL;
 	dl_integ_stats st;
 	sink_ctx sc;
+	char cols[DL_SIM_COLSPEC_MAX];
 	int code;
 
-	if ((code = parse(argc, argv, &o)) != DL_OK)
-		return code;
-	if ((code = dl_setup_model(&o.setup, &par, &m, &e)) != DL_OK) {
-		dl_err_print(prog, &e);
-		return code;
-	}
-	o.run.sim.Tm = dl_runopt_torque(&o.run, &m);
-	if (!(w = dl_writer_open_tool(o.out, o.digits, prog, DL_VERSION, &e))) {
+	dl_cli_init("simulate");
+	dl_runopt_default(&o.run);
+	if (isatty(2))
+		o.run.sim.progress = dl_cli_progress;
+	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
+		return code == DL_CLI_DONE ? 0 : code;
+	if ((code = dl_runopt_setup(&o.run, &o.setup, &par, &m, &e)) != DL_OK)
+		goto out;
+	if (!(w = dl_writer_open_tool(o.out, o.digits, "simulate", DL_VERSION, &e))) {
 		code = e.code;
 		goto out;
 	}
 	dl_setup_write_header(w, &par, &m);
 	dl_runopt_header(w, &o.run, &m);
-	dl_writer_meta_double(w, "t_end", o.run.sim.t_end);
-	dl_writer_meta_double(w, "rate", o.run.sim.rate);
-	dl_writer_meta_double(w, "delta_init", isnan(o.run.sim.delta_init) ? m.p.delta0 : o.run.sim.delta_init);
-	dl_writer_meta_double(w, "speed_init", o.run.sim.speed_init);
-	dl_writer_columns(w, dl_sim_columns);
+	dl_sim_colspec(&o.run.sim, cols);
+	dl_writer_columns(w, cols);
 	sc.w = w;
 	sc.m = &m;
-	sc.o = &o.run.sim;
+	sc.ncols = dl_sim_ncols(&o.run.sim);
 	code = dl_sim_run(&m, &o.run.sim, sink, &sc, NULL, &st, &e);
-	if (code != DL_OK)
-		/* a stream cut short says so in-band, for readers of stdout */
-		dl_writer_comment(w, "FAILED: %s", e.msg);
 	if (o.stats)
-		fprintf(stderr, "%s: %s: %ld steps, %ld rhs evaluations, %ld error-test failures, last step %.3g s\n",
-		        prog, dl_integ_method_name(o.run.sim.integ.method), st.steps, st.rhs_evals, st.err_fails, st.h_last);
+		fprintf(stderr, "simulate: %s: %ld steps, %ld rhs evaluations, %ld error-test failures, last step %.3g s\n",
+		        dl_integ_method_name(o.run.sim.integ.method), st.steps, st.rhs_evals, st.err_fails, st.h_last);
 out:
-	code = dl_writer_finish(w, code, &e);
-	if (code != DL_OK)
-		dl_err_print(prog, &e);
+	code = dl_cli_exit(w, code, &e);
 	dl_params_free(&par);
 	return code;
 }

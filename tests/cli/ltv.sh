@@ -73,7 +73,7 @@ t_ok $? "linearize --model 2dof"
 [ -n "$(meta "$T_TMP/d.fl" fixed_mu_1_drift)" ]; t_ok $? "drift of the rigid-body multiplier in the header"
 
 # errors
-t_run "unknown option: exit 2" 2 "floquet: unknown option --bogus" "$B/floquet" --bogus
+t_run "unknown option: exit 2" 2 "floquet: unknown option '--bogus'" "$B/floquet" --bogus
 t_run "bad --order: exit 2" 2 "fourier-approx: --order x" "$B/fourier-approx" --order x
 t_run "driveline without --omega: exit 2" 2 "needs --omega" "$B/linearize" --model 3dof
 t_run "unknown model: exit 2" 2 "unknown model" "$B/linearize" --model 4dof --omega 1

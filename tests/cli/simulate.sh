@@ -46,7 +46,7 @@ if [ -w /dev/full ]; then
 fi
 
 # command-line errors: exit 2 with the option named
-t_run "unknown option" 2 "unrecognized option" "$S" --bogus
+t_run "unknown option" 2 "simulate: unknown option '--bogus'" "$S" --bogus
 t_run "not a number" 2 "--t-end 'abc': not a finite number" "$S" --t-end abc
 t_run "negative end time" 2 "--t-end -1: must be positive" "$S" --t-end -1
 t_run "torque and accel together" 2 "exclude each other" "$S" --torque 1 --accel 1

@@ -31,4 +31,15 @@ awk '/^# fixed_mu_1_drift = / { d = $4 < 0 ? -$4 : $4; exit !(d > 1e-3) }' "$T_T
 t_ok $? "about the steady spin (the seed's reference) it does not (drift > 1e-3)"
 t_run "--about orbit excludes --torque" 2 "drop --torque" "$DL_BIN/linearize" --omega 300 --about orbit --torque 5
 t_run "--about bad" 2 "--about x: want steady or orbit" "$DL_BIN/linearize" --omega 300 --about x
+
+# orbits under the DC motor: V_req against the quasi-static V_line, and the capture at --voltage
+"$DL_BIN/sommerfeld" -p "$P/supercritical.par" --set delta0_deg=25 --drive dc --voltage 5 --from 200 --to 220 --step 10 >"$T_TMP/v"
+t_ok $? "sommerfeld --drive dc --voltage 5"
+grep -q '^# columns: .* V_req\[V\] V_line\[V\]$' "$T_TMP/v" && grep -q '^# drive = dc$' "$T_TMP/v"
+t_ok $? "dc: V_req and V_line columns, the drive in the header"
+awk '!/^#/ { d = $7 - $8; if (d < 0) d = -d; if (d > 1e-3 * $7) bad = 1; n++ } END { exit bad || n != 3 }' "$T_TMP/v"
+t_ok $? "dc at 200-220 rad/s, 25 deg: V_req and the motor line of the torque drive's Tm_req agree to 0.1 %"
+awk '/^# capture_Omega = / { exit !($4 > 200 && $4 < 210) }' "$T_TMP/v"
+t_ok $? "5 V is captured between 200 and 210 rad/s (V_req crosses 5 V there)"
+t_run "sommerfeld --drive pid refused" 2 "the orbits are those of a constant torque or a constant voltage" "$DL_BIN/sommerfeld" --drive pid
 t_done

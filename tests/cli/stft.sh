@@ -16,19 +16,28 @@ awk 'BEGIN { print "# columns: t[s] x[rad/s] y[rad]"; pi = 3.14159265358979
 		printf "%.17g %.17g 0\n", t, sin(2 * pi * (40 * t + 10 * t * t)) + 0.5 * sin(2 * pi * 300 * t) } }' >"$T_TMP/chirp"
 
 # ---- command line ----
-"$S" --help >"$T_TMP/out" 2>"$T_TMP/err" && grep -q '^Usage: stft' "$T_TMP/out" && [ ! -s "$T_TMP/err" ]
+"$S" --help >"$T_TMP/out" 2>"$T_TMP/err" && grep -q '^usage: stft' "$T_TMP/out" && [ ! -s "$T_TMP/err" ]
 t_ok $? "--help: usage on stdout, exit 0"
 [ "$("$S" --version)" = "stft $(sed -n 's/^VERSION *= *//p' "$DL_TOP/config.mk")" ]
 t_ok $? "--version prints the version of config.mk"
 t_run "unknown option: exit 2" 2 "stft: unknown option '--bogus'" "$S" --bogus "$T_TMP/tone"
 "$S" --nperseg 0 --window tukey --mode x --detrend q "$T_TMP/tone" 2>"$T_TMP/err"
-[ $? -eq 2 ] && [ "$(grep -c '^stft: ' "$T_TMP/err")" -eq 4 ]
-t_ok $? "every bad option reported, then exit 2"
+[ $? -eq 2 ] && [ "$(grep -c '^stft: ' "$T_TMP/err")" -eq 5 ] && [ "$(tail -n 1 "$T_TMP/err")" = "stft: try 'stft --help'" ]
+t_ok $? "every bad option reported, then 'try --help' and exit 2"
+t_run "--nperseg 0: the range in the message" 2 "stft: --nperseg '0': want an integer in 1..268435456" "$S" --nperseg 0 "$T_TMP/tone"
+t_run "--nfft above the cap: the cap in the message" 2 "--nfft '268435457': want an integer in 1..268435456" \
+	"$S" --nfft 268435457 "$T_TMP/tone"
+t_run "--noverlap -1: the range in the message" 2 "--noverlap '-1': want an integer in 0..268435456" "$S" --noverlap -1 "$T_TMP/tone"
+t_run "--digits 18: the range in the message" 2 "--digits '18': want an integer in 1..17" "$S" --digits 18 "$T_TMP/tone"
+t_run "--fs 5e-324 (1/fs overflows): exit 2 with the range" 2 "stft: --fs 5e-324: must be in [5.56268e-309, 1.79769e+308]" \
+	"$S" --fs 5e-324 "$T_TMP/tone"
 t_run "--noverlap >= nperseg: exit 2" 2 "must be less than nperseg" "$S" --nperseg 64 --noverlap 64 "$T_TMP/tone"
 t_run "--nfft < nperseg: exit 2" 2 "--nfft 32: must be at least nperseg" "$S" --nperseg 64 --nfft 32 "$T_TMP/tone"
 t_run "--db with --mode angle: exit 2" 2 "--db: only with" "$S" --mode angle --db "$T_TMP/tone"
 t_run "kaiser needs a beta: exit 2" 2 "kaiser:BETA" "$S" --window kaiser "$T_TMP/tone"
 t_run "two data columns and no -c: say which" 2 "choose the column to transform with -c NAME (one of: x y)" "$S" "$T_TMP/chirp"
+awk '/^# columns:/ { print $0 " z"; next } { print $0 " 1" }' "$T_TMP/chirp" >"$T_TMP/chirp3"
+t_run "three data columns and no -c: say which (not the last silently)" 2 "(one of: x y z)" "$S" "$T_TMP/chirp3"
 
 # ---- bad streams ----
 t_run "missing column: exit 1" 1 "no column 'nope' (columns: t x)" "$S" -c nope "$T_TMP/tone"
@@ -44,6 +53,45 @@ head -n 1000 "$T_TMP/tone" >"$T_TMP/short"
 t_run "too few samples: exit 1, said clearly" 1 \
 	"stft: $T_TMP/short: 998 samples, fewer than one segment (nperseg = 2048): give a longer record or a smaller --nperseg" \
 	"$S" "$T_TMP/short"
+# issue 10 fault D: no inf or nan record, ever; the cause said, and the stream marked
+noinf() { ! grep -v '^#' "$T_TMP/out" | grep -qi 'inf\|nan'; }
+failed() { [ "$(tail -n 1 "$T_TMP/out" | cut -c 1-10)" = '# FAILED: ' ]; }
+printf '# columns: t[s] x\n0 1\n' >"$T_TMP/one"
+t_run "one sample, --nperseg 1, rate from the time column: exit 1" 1 "one: 1 record: a time grid needs two" \
+	"$S" --nperseg 1 "$T_TMP/one"
+noinf && failed
+t_ok $? "... no inf/nan record, stdout ends with # FAILED:"
+"$S" --nperseg 1 --fs 10 "$T_TMP/one" >"$T_TMP/out" && grep -q '^0.05 0 0$' "$T_TMP/out"
+t_ok $? "one sample with --fs: one frame of one bin, at t = 0.5/fs"
+printf '# columns: t[s] x\n0 1\n5e-324 2\n1e-323 3\n' >"$T_TMP/tiny"
+t_run "a time step of 5e-324 s: exit 1, the line named" 1 "tiny:3: time step 4.94e-324 s is below the smallest normal double" \
+	"$S" --nperseg 2 "$T_TMP/tiny"
+noinf && failed
+t_ok $? "... no inf/nan record, stdout ends with # FAILED:"
+printf '# columns: t[s] x\n0 1\n1 2\n2 3\n' >"$T_TMP/three"
+t_run "--fs 1e-308: the frame values overflow: exit 3" 3 "three: frame at t = 1e+308 s: bin 0 (0 Hz) overflows a double" \
+	"$S" --nperseg 2 --fs 1e-308 "$T_TMP/three"
+noinf && failed
+t_ok $? "... no inf/nan record, stdout ends with # FAILED:"
+# kaiser:100 on 3 points: sum w^2 = 2.3e-5, so 1/(fs sum w^2) overflows at fs 1e-305
+t_run "the scale 1/(fs sum w^2) overflows: exit 3 before any record" 3 "the scale 1/(fs sum w^2)" \
+	"$S" --nperseg 3 --window kaiser:100 --fs 1e-305 "$T_TMP/three"
+noinf && failed
+t_ok $? "... no inf/nan record, stdout ends with # FAILED:"
+t_run "--fs 1e-308 --nperseg 1: the last frame's time overflows: exit 3" 3 "the time of frame 3, t0 + inf s, overflows a double" \
+	"$S" --nperseg 1 --fs 1e-308 "$T_TMP/three"
+# 1e300: |X|^2 overflows (psd); 1.5e308: X itself (every mode)
+printf '# columns: t[s] x\n0 1e300\n1 -1e300\n2 1e300\n3 -1e300\n' >"$T_TMP/big"
+sed 's/1e300/1.5e308/' "$T_TMP/big" >"$T_TMP/huge"
+for m in "big psd" "big psd --db" "huge magnitude --db" "huge angle" "huge complex"; do
+	set -- $m
+	f=$1 mode=$2
+	shift 2
+	t_run "--mode $mode $* on $f values: exit 3" 3 "overflows a double: scale the input down" \
+		"$S" --nperseg 4 --mode "$mode" "$@" "$T_TMP/$f"
+	noinf && failed
+	t_ok $? "... no inf/nan record, stdout ends with # FAILED:"
+done
 awk 'NR > 2 { print $2 }' "$T_TMP/tone" >"$T_TMP/bare"
 t_run "no time column and no --fs: exit 1" 1 "no time column 't' to take the sample rate from: give --fs" "$S" "$T_TMP/bare"
 "$S" --fs 1000 "$T_TMP/bare" >"$T_TMP/a" && "$S" "$T_TMP/tone" >"$T_TMP/b"
@@ -78,6 +126,12 @@ t_ok $? "-o: a failed run leaves no file"
 t_ok $? "-o FILE: same bytes as stdout"
 [ "$(umask 022; "$S" -o "$T_TMP/o2" "$T_TMP/tone" && stat -c %a "$T_TMP/o2")" = 644 ]
 t_ok $? "-o FILE: mode from the umask (644), not mkstemp's 600"
+printf '# columns: t[s] x\n0 1\n0.001 abc\n' >"$T_TMP/badnum"
+t_run "-o that cannot be created is refused before the input is read (exit 4, not the bad record's 1)" 4 \
+	"stft: $T_TMP/no/dir/o: cannot create" "$S" -o "$T_TMP/no/dir/o" "$T_TMP/badnum"
+"$S" -o "$T_TMP/o3" "$T_TMP/badnum" 2>/dev/null
+[ $? -eq 1 ] && [ ! -e "$T_TMP/o3" ] && ! ls "$T_TMP"/o3.tmp* >/dev/null 2>&1
+t_ok $? "-o opened first: a bad record after it still leaves no file"
 "$S" --binary -o "$T_TMP/bin" "$T_TMP/tone"
 skip=$(sed -n 's/^# binary_skip = //p' "$T_TMP/bin" | head -n 1)
 [ "$(wc -c <"$T_TMP/bin")" -eq $((skip + 2050 * 3 * 8)) ] && [ $((skip % 512)) -eq 0 ] &&
@@ -98,7 +152,7 @@ LC_ALL=de_DE.UTF-8 LC_NUMERIC=de_DE.UTF-8 "$S" --nperseg 256 "$T_TMP/tone" | gre
 t_ok $((! $?)) "a comma locale in the environment changes nothing"
 
 # ---- ridges ----
-"$R" --help | grep -q '^Usage: ridges'
+"$R" --help | grep -q '^usage: ridges'
 t_ok $? "ridges --help"
 t_run "ridges: bad band: exit 2" 2 "ridges: --band '5': want LO:HI" "$R" --band 5 "$T_TMP/a"
 t_run "ridges: --orders without --speed: exit 2" 2 "--orders needs --speed" "$R" --orders 2 "$T_TMP/a"
@@ -124,6 +178,22 @@ t_run "ridges: frames outside the speed stream's range: exit 1" 1 "ridges: frame
 	"$R" --speed "$T_TMP/speed.short" "$T_TMP/a"
 "$R" "$T_TMP/a" >/dev/full 2>/dev/null
 t_ok $((! $?)) "ridges: /dev/full gives a non-zero exit"
+t_run "ridges: --ridges 17: the cap in the message" 2 "ridges: --ridges '17': want an integer in 1..16" "$R" --ridges 17 "$T_TMP/a"
+t_run "ridges: --digits 0: the range in the message" 2 "ridges: --digits '0': want an integer in 1..17" "$R" --digits 0 "$T_TMP/a"
+# issue 10 fault C: a ragged row inside the second frame, after the first frame's row was written
+awk '!/^#/ && !NF { b = 1 } !/^#/ && NF && b && b++ == 2 { print $0 " 7"; next } { print }' "$T_TMP/a" >"$T_TMP/ragged"
+ln=$(grep -n ' 7$' "$T_TMP/ragged" | cut -d: -f1)
+t_run "ridges: a ragged spectrogram row: exit 1 with file and line" 1 "ragged:$ln: 4 fields, the header has 3 columns" "$R" "$T_TMP/ragged"
+[ "$(grep -vc '^#' "$T_TMP/out")" -eq 1 ] && [ "$(tail -n 1 "$T_TMP/out")" = "# FAILED: $T_TMP/ragged:$ln: 4 fields, the header has 3 columns" ]
+t_ok $? "... the row written before it is followed by # FAILED: on stdout"
+t_run "ridges: no peak in the summary window: exit 1" 1 "found no peak in any frame of the window 100 to inf s" \
+	"$R" --summary median --window 100: "$T_TMP/a"
+[ "$(grep -vc '^#' "$T_TMP/out")" -eq 0 ] && tail -n 1 "$T_TMP/out" | grep -q '^# FAILED: .*found no peak'
+t_ok $? "... a header-only stdout ends with # FAILED:"
+t_run "ridges: -o that cannot be created is refused before the speed stream is read" 4 "ridges: $T_TMP/no/dir/r: cannot create" \
+	"$R" --speed "$T_TMP/badnum" -o "$T_TMP/no/dir/r" "$T_TMP/a"
+t_run "ridges: a speed stream with two speed columns and no --speed-col: say which" 2 \
+	"choose the speed column with --speed-col NAME (one of: x y)" "$R" --speed "$T_TMP/chirp" "$T_TMP/a"
 
 # ---- scipy ----
 if [ -x "$PY" ]; then

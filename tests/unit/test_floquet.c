@@ -21,6 +21,7 @@
  *    (issue 10, fault G: exp(int tr A) = e^{-3142} underflowed to 0).
  *  - The mode-sample rule (issue 7: moved from tools/natfreq.c).
  */
+#include "cli.h"
 #include "floquet.h"
 
 #include <complex.h>
@@ -446,6 +447,7 @@ static void singular_mass(void)
 
 int main(void)
 {
+	dl_init();
 	for (int s = 0; s < 2; s++) {
 		scheme_test = s ? DL_FLOQ_CVODE : DL_FLOQ_GAUSS;
 		mathieu_boundaries();

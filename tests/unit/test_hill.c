@@ -4,6 +4,7 @@
  *  - damped Mathieu: Hill's physical exponents converge to floquet's as H
  *    grows (the table and the rate printed as diagnostics);
  *  - a too-small H is flagged. */
+#include "cli.h"
 #include "floquet.h"
 #include "hill.h"
 
@@ -12,15 +13,6 @@
 #include <stdio.h>
 
 #include "tap.h"
-
-static double complex nearest(const dl_hill *R, double complex z)
-{
-	double complex b = INFINITY;
-	for (int i = 0; i < R->nphys; i++)
-		if (cabs(R->lambda[R->phys[i]] - z) < cabs(b - z))
-			b = R->lambda[R->phys[i]];
-	return b;
-}
 
 static void constant(void)
 {
@@ -45,7 +37,7 @@ static void constant(void)
 		for (int r = 0; r < 2; r++)
 			for (int s = -1; s <= 1; s += 2) {
 				double complex ex = (-c[r] + s * csqrt(c[r] * c[r] - 4 * k[r])) / 2;
-				err = fmax(err, cabs(nearest(&R, ex) - ex));
+				err = fmax(err, cabs(dl_hill_nearest(&R, ex) - ex));
 			}
 		ok(err < 1e-12, "H = %d: exact eigenvalues (one at 5.47 rad/s > omega/2) to %.1e", H, err);
 		dl_hill_free(&R);
@@ -95,7 +87,7 @@ static void convergence(void)
 		double err = 0;
 		dl_hill_compute(&L, &o, &R, &e);
 		for (int j = 0; j < 2; j++)
-			err = fmax(err, cabs(nearest(&R, F.lambda[j]) - F.lambda[j]));
+			err = fmax(err, cabs(dl_hill_nearest(&R, F.lambda[j]) - F.lambda[j]));
 		errs[H] = err;
 		diag("  %2d  %6d  %.3e  %8.2e  %.1e%s", H, R.np, err, H ? err / prev : NAN, R.max_edge,
 		     R.too_small ? "  (H too small)" : "");
@@ -114,6 +106,7 @@ static void convergence(void)
 
 int main(void)
 {
+	dl_init();
 	constant();
 	seed_form();
 	convergence();

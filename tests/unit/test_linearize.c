@@ -37,6 +37,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "cli.h"
 #include "eig.h"
 #include "integ.h"
 #include "ltv.h"
@@ -126,11 +127,14 @@ static void stream_vs_fd(const char *model, double delta0_deg, double twist0_deg
 
 typedef struct { int n, k; double y[NT][6]; } store;
 
-static int keep(double t, const double *y, const dl_model_aux *aux, void *user)
+static int keep(const dl_sim_sample *smp, void *user)
 {
 	store *s = user;
-	if (s->k < NT)
-		memcpy(s->y[s->k++], y, 2 * s->n * sizeof *y);
+	if (s->k < NT) {
+		memcpy(s->y[s->k], smp->q, s->n * sizeof *smp->q);
+		memcpy(s->y[s->k] + s->n, smp->qd, s->n * sizeof *smp->qd);
+		s->k++;
+	}
 	return 0;
 }
 
@@ -274,6 +278,7 @@ static void response(const char *model)
 
 int main(void)
 {
+	dl_init();
 	stream_vs_fd("3dof", 25, 2, 300);
 	stream_vs_fd("2dof", 25, 2, 300);
 	stream_vs_fd("3dof", 40, 0, 50);

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli.h"
 #include "integ.h"
 #include "orbit.h"
 #include "setup.h"
@@ -51,7 +52,7 @@ static void test_orbit(const char *pfile, const char *model, double W)
 	if (code)
 		return;
 	int n = o.n;
-	double y[6], y0[6];
+	double y[2 * DL_MAX_DOF], y0[2 * DL_MAX_DOF];
 	plain pl = {&m, o.Tm};
 	memcpy(y0, o.q, n * sizeof *y0);
 	memcpy(y0 + n, o.qd, n * sizeof *y0);
@@ -144,11 +145,11 @@ typedef struct {
 	double s, n;
 } mean_ctx;
 
-static int mean_sink(double t, const double *y, const dl_model_aux *aux, void *user)
+static int mean_sink(const dl_sim_sample *smp, void *user)
 {
 	mean_ctx *c = user;
-	if (t >= 30) {
-		c->s += aux->dthL;
+	if (smp->t >= 30) {
+		c->s += smp->aux->dthL;
 		c->n++;
 	}
 	return 0;
@@ -173,15 +174,10 @@ static void test_capture_prediction(void)
 	}
 	double pred = 0.5 * (lo + hi);
 	dl_sim_opts so;
-	memset(&so, 0, sizeof so);
+	dl_sim_opts_default(&so);  /* CVODE Adams, rtol 1e-9, atol 1e-13, from rest */
 	so.Tm = Tm;
 	so.t_end = 35;
 	so.rate = 100;
-	so.delta_init = so.twist_init = NAN;
-	so.integ.method = DL_CVODE_ADAMS;
-	so.integ.rtol = 1e-9;
-	so.integ.atol = 1e-13;
-	so.integ.erk_table = -1;
 	mean_ctx mc = {0, 0};
 	int code = dl_sim_run(&m, &so, mean_sink, &mc, NULL, NULL, &e);
 	double sim = mc.s / mc.n;
@@ -189,12 +185,52 @@ static void test_capture_prediction(void)
 	ok_rel(sim, pred, 1e-3, "captured speed %.6g rad/s (simulation) = %.6g rad/s (torque-speed curve)", sim, pred);
 }
 
+/* The options reach the shooting: the defaults given explicitly give the
+ * same orbit bit for bit as NULL, and a Newton budget of one iteration
+ * from the steady spin (it needs 4-10) is a DL_ENUM failure that says so. */
+static void test_opts(void)
+{
+	const char *sets[] = {"delta0_deg=15"};
+	dl_model m = make("supercritical.par", sets, 1);
+	dl_orbit_opts op;
+	dl_orbit a, b, c;
+	dl_err e = {0};
+	dl_orbit_opts_default(&op);
+	int ca = dl_orbit_find_from(&m, 300, DL_ORBIT_MIN_SAMPLES, NULL, NULL, &a, &e);
+	int cb = dl_orbit_find_from(&m, 300, DL_ORBIT_MIN_SAMPLES, NULL, &op, &b, &e);
+	ok(ca == DL_OK && cb == DL_OK && a.Tm == b.Tm && a.iterations == b.iterations,
+	   "explicit default options = NULL (Tm %.17g, %d iterations)", a.Tm, a.iterations);
+	op.max_iter = 1;
+	op.accept = op.tol;  /* no acceptance at the noise floor either */
+	int cc = dl_orbit_find_from(&m, 300, DL_ORBIT_MIN_SAMPLES, NULL, &op, &c, &e);
+	ok(cc == DL_ENUM && strstr(e.msg, "after 1 iterations"), "max_iter = 1: %s", cc ? e.msg : "converged");
+	dl_orbit_free(&a);
+	dl_orbit_free(&b);
+}
+
+/* Peak and capture of a sampled characteristic: Treq = 1, 3, 5, 4 on
+ * W = 10, 20, 30, 40.  Tm = 4 crosses between 20 and 30 at 25 (linear),
+ * Tm = 6 passes, Tm = 0.5 is captured below the grid; the peak is at 30. */
+static void test_capture(void)
+{
+	const double W[] = {10, 20, 30, 40}, Tr[] = {1, 3, 5, 4};
+	long ip = -1;
+	double Wc = NAN;
+	int r = dl_orbit_capture(W, Tr, 4, 4, &ip, &Wc);
+	ok(r == DL_ORBIT_CAPTURED && ip == 2 && Wc == 25, "capture at %g (want 25), peak index %ld (want 2)", Wc, ip);
+	ok(dl_orbit_capture(W, Tr, 4, 6, &ip, &Wc) == DL_ORBIT_PASSES, "Tm above the peak passes");
+	ok(dl_orbit_capture(W, Tr, 4, 0.5, &ip, &Wc) == DL_ORBIT_BELOW_GRID, "Tm below Treq(W0): below the grid");
+}
+
 int main(void)
 {
+	dl_init();
 	test_orbit("supercritical.par", "3dof", 347);
 	test_orbit("subcritical.par", "3dof", 200);
 	test_orbit("supercritical.par", "2dof", 300);
 	test_branches();
 	test_capture_prediction();
+	test_opts();
+	test_capture();
 	return done_testing();
 }

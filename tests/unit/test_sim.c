@@ -42,14 +42,14 @@ typedef struct {
 	double *rows;
 } store;
 
-static int keep(double t, const double *y, const dl_model_aux *aux, void *user)
+static int keep(const dl_sim_sample *smp, void *user)
 {
 	store *s = user;
 	if (s->n == s->cap) {
 		s->cap = s->cap ? 2 * s->cap : 4096;
-		s->rows = realloc(s->rows, s->cap * 18 * sizeof *s->rows);
+		s->rows = realloc(s->rows, s->cap * DL_NCOLS * sizeof *s->rows);
 	}
-	dl_sim_row(s->m, s->o, t, y, aux, s->rows + s->n * 18);
+	dl_sim_row(s->m, smp, s->rows + s->n * DL_NCOLS);
 	s->n++;
 	return 0;
 }
@@ -63,9 +63,12 @@ static store run(const dl_model *m, const dl_sim_opts *o)
 	return s;
 }
 
-#define COL(s, i, c) ((s).rows[(i) * 18 + (c)])
-enum { C_T, C_PHI, C_DPHI, C_DELTA, C_DDELTA, C_TWIST, C_DTWIST, C_THL, C_DTHL, C_TM, C_TL, C_DH, C_D0,
-       C_KE, C_PE, C_PIN, C_PLOAD, C_PDISS };
+#define COL(s, i, c) ((s).rows[(i) * DL_NCOLS + (c)])
+/* the column table's indices under this file's short names */
+enum { C_T = DL_COL_T, C_PHI = DL_COL_PHI, C_DPHI = DL_COL_DPHI, C_DELTA = DL_COL_DELTA, C_DDELTA = DL_COL_DDELTA,
+       C_TWIST = DL_COL_TWIST, C_DTWIST = DL_COL_DTWIST, C_THL = DL_COL_THL, C_DTHL = DL_COL_DTHL, C_TM = DL_COL_TM,
+       C_TL = DL_COL_TL, C_DH = DL_COL_DELTAH, C_D0 = DL_COL_DELTA0, C_KE = DL_COL_KE, C_PE = DL_COL_PE,
+       C_PIN = DL_COL_PIN, C_PLOAD = DL_COL_PLOAD, C_PDISS = DL_COL_PDISS };
 
 /* No drive, load or damping: T + V is constant.  The integrator keeps the
  * local error below rtol; over 2 s (about 250 torsional periods) the drift

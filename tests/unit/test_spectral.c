@@ -8,12 +8,15 @@
  *    the cosine windows (exact for periodic windows, cosine orthogonality).
  *  - detrend: removes a line exactly, leaves a residual orthogonal to 1, i.
  *  - STFT: Parseval per frame (density), a sine on a bin gives A^2/2
- *    (spectrum), frame count and times as scipy.
+ *    (spectrum), frame count and times as scipy; the limits: a record
+ *    shorter than a segment, frame times, the scale and the bins that
+ *    overflow a double are refused; the header lines and column names.
  *  - peaks: log-parabolic interpolation on sinusoids between bins, worst
  *    error per window against the bound stated in docs/stft.md.
  *  - ridges: a linear chirp's instantaneous frequency within a bin; two
  *    ridges keep their identity when their strengths cross.
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -231,7 +234,7 @@ static void test_stft(void)
 		double lhs = 0, sw2 = 0, sy2 = 0, mean = 0;
 		for (int i = 0; i < 200; i++)
 			x[i] = urand(&seed) + 2, mean += x[i] / 200;
-		dl_stft_frame(s, x, out);
+		dl_stft_frame(s, x, out, NULL);
 		for (int k = 0; k < dl_stft_nfreq(s); k++)
 			lhs += out[k] * fs / nfft;
 		for (int i = 0; i < 200; i++) {
@@ -247,9 +250,9 @@ static void test_stft(void)
 		dl_stft *m = make("blackman", 256, 0, DL_SCALING_SPECTRUM, DL_MODE_MAGNITUDE, fs);
 		for (int i = 0; i < 256; i++)
 			x[i] = 3 * cos(2 * PI * 20 * i / 256 + 0.4);
-		dl_stft_frame(s, x, out);
+		dl_stft_frame(s, x, out, NULL);
 		ok_rel(out[20], 4.5, 1e-12, "spectrum scaling: sine on a bin gives A^2/2");
-		dl_stft_frame(m, x, out);
+		dl_stft_frame(m, x, out, NULL);
 		ok_rel(out[20], 1.5, 1e-12, "spectrum magnitude: sine on a bin gives A/2");
 		ok(dl_stft_nframes(s, 255) == 0 && dl_stft_nframes(s, 256) == 1 && dl_stft_nframes(s, 1000) == 4,
 		   "frame count floor((n - noverlap)/step)");
@@ -272,6 +275,93 @@ static void test_stft(void)
 	ok(dl_stft_opts_check(&o, &e) == DL_OK && o.noverlap == 256 && o.nfft == 2048, "defaults as scipy");
 }
 
+/* Where the doubles end: nothing inf or nan comes out, each limit says so. */
+static void test_stft_limits(void)
+{
+	dl_stft_opts o;
+	dl_err e = {0};
+	double x[4] = {1.5e308, -1.5e308, 1.5e308, -1.5e308}, out[6];
+	dl_stft *s;
+
+	dl_stft_opts_default(&o);
+	o.nperseg = DL_STFT_MAX + 1;
+	ok(dl_stft_opts_check(&o, &e) == DL_EUSAGE && strstr(e.msg, "1..268435456"), "nperseg cap stated: %s", e.msg);
+	dl_stft_opts_default(&o);
+	o.nperseg = 8, o.nfft = DL_STFT_MAX + 1;
+	ok(dl_stft_opts_check(&o, &e) == DL_EUSAGE && strstr(e.msg, "at most 268435456"), "nfft cap stated: %s", e.msg);
+	dl_stft_opts_default(&o);
+	o.fs = 5e-324;
+	ok(dl_stft_opts_check(&o, &e) == DL_EUSAGE && strstr(e.msg, "want"), "fs whose 1/fs overflows: %s", e.msg);
+	o.fs = 1 / DBL_MAX;
+	ok(dl_stft_opts_check(&o, &e) == DL_OK, "fs = 1/DBL_MAX is the smallest rate taken");
+
+	dl_stft_opts_default(&o);
+	o.nperseg = 4, o.noverlap = 0, o.fs = 1;
+	dl_stft_opts_check(&o, &e);
+	ok(dl_stft_check_record(&o, 3, 0, "in", &e) == DL_EDATA && strstr(e.msg, "in: 3 samples, fewer than one segment"),
+	   "a record shorter than a segment: %s", e.msg);
+	ok(dl_stft_check_record(&o, 8, 0, "in", &e) == DL_OK, "two segments of a record of 8");
+	o.fs = 1e-300;  /* DBL_MAX + 6e300 */
+	ok(dl_stft_check_record(&o, 8, DBL_MAX, "in", &e) == DL_ENUM && strstr(e.msg, "overflows"),
+	   "t0 = DBL_MAX, frame times 2e300, 6e300 s: the sum overflows: %s", e.msg);
+	o.fs = 1e-308;  /* (2 + 4)/fs = 6e308 */
+	ok(dl_stft_check_record(&o, 8, 0, "in", &e) == DL_ENUM, "fs 1e-308: the second frame's time overflows");
+
+	/* kaiser:100 on 3 points: sum w^2 = 2.3e-5, the density scale 1/(fs sum w^2) overflows at fs = 1e-305 */
+	dl_stft_opts_default(&o);
+	dl_window_parse("kaiser:100", &o.window, &e);
+	o.nperseg = 3, o.fs = 1e-305;
+	dl_stft_opts_check(&o, &e);
+	ok(!dl_stft_alloc(&o, &e) && e.code == DL_ENUM && strstr(e.msg, "1/(fs sum w^2)"), "scale overflow: %s", e.msg);
+
+	for (int mode = DL_MODE_PSD; mode <= DL_MODE_COMPLEX; mode++) {
+		s = make("hann", 4, 0, DL_SCALING_DENSITY, mode, 1);
+		dl_err_clear(&e);
+		/* hann 0 .5 1 .5 against alternating signs: X[2] = 2 x 1.5e308 (psd: already |X[1]|^2) */
+		ok(dl_stft_frame(s, x, out, &e) == DL_ENUM &&
+		   strstr(e.msg, mode == DL_MODE_PSD ? "bin 1 (0.25 Hz) overflows" : "bin 2 (0.5 Hz) overflows"),
+		   "%s: an overflowed transform is refused: %s", dl_spectral_name(DL_OPT_MODE, mode), e.msg);
+		dl_stft_free(s);
+	}
+	for (int i = 0; i < 4; i++)
+		x[i] = x[i] < 0 ? -1e300 : 1e300;  /* X finite, |X|^2 not */
+	s = make("hann", 4, 0, DL_SCALING_DENSITY, DL_MODE_PSD, 1);
+	ok(dl_stft_frame(s, x, out, &e) == DL_ENUM, "psd: |X|^2 overflowing is refused");
+	dl_stft_free(s);
+	s = make("hann", 4, 0, DL_SCALING_DENSITY, DL_MODE_MAGNITUDE, 1);
+	ok(dl_stft_frame(s, x, out, &e) == DL_OK && fabs(out[2] / (sqrt(1 / 1.5) * 2e300) - 1) < 1e-15,
+	   "magnitude of the same: sqrt(S) |X| = 2e300/sqrt(1.5), finite (%.17g)", out[2]);
+	dl_stft_free(s);
+}
+
+/* The header lines and the column names, against what they describe. */
+static void test_stft_header(void)
+{
+	dl_stft *s = make("hann", 64, 128, DL_SCALING_DENSITY, DL_MODE_PSD, 500);
+	char v[200], cols[200], ref[100];
+	const char *want[DL_STFT_NMETA][2] = {
+		{"window", "hann (periodic, scipy sym=False)"}, {"nperseg", "64"}, {"noverlap", "8"}, {"nfft", "128"},
+		{"detrend", "constant"}, {"scaling", "density"}, {"mode", "psd"}, {"db", "0"},
+		{"coherent_gain", "0.5"}, {"enbw_bins", "1.5"}, {"enbw_hz", "11.71875"}, {"df", "3.90625"},
+		{"nfreq", "65"}, {"nframes", "17"}, {"frame_time", NULL}, {"convention", NULL}};
+	int bad = 0;
+
+	for (int i = 0; i < DL_STFT_NMETA; i++) {
+		const char *k = dl_stft_meta(s, 1000, i, v, sizeof v);
+		if (strcmp(k, want[i][0]) != 0 || (want[i][1] && strcmp(v, want[i][1]) != 0))
+			bad++, diag("%s = %s, want %s = %s", k, v, want[i][0], want[i][1] ? want[i][1] : "...");
+	}
+	ok(bad == 0, "header lines: hann CG 1/2, ENBW 3/2 bins = 1.5 fs/nperseg Hz, df = fs/nfft, (1000-8)/56 frames");
+	ok(dl_stft_freqs(s)[64] == 250 && dl_stft_freqs(s)[1] == 3.90625, "bin frequencies k fs/nfft up to fs/2");
+	dl_stft_columns(s, "rad/s", cols, sizeof cols, ref, sizeof ref);
+	ok(strcmp(cols, "t[s] f[Hz] psd[(rad/s)^2/Hz]") == 0 && !*ref, "psd columns: %s", cols);
+	dl_stft_free(s);
+	s = make("hann", 64, 0, DL_SCALING_SPECTRUM, DL_MODE_COMPLEX, 500);
+	dl_stft_columns(s, "", cols, sizeof cols, ref, sizeof ref);
+	ok(strcmp(cols, "t[s] f[Hz] re[1] im[1]") == 0, "complex spectrum columns, no unit: %s", cols);
+	dl_stft_free(s);
+}
+
 /* Worst |interpolated bin - true bin| over offsets 0..1 from bin 100. */
 static double worst_peak_error(const char *win, int n, int nfft, double *worst_amp)
 {
@@ -283,7 +373,7 @@ static double worst_peak_error(const char *win, int n, int nfft, double *worst_a
 		dl_peak pk;
 		for (int j = 0; j < n; j++)
 			x[j] = 2 * cos(2 * PI * f0 * j + 1);
-		dl_stft_frame(s, x, p);
+		dl_stft_frame(s, x, p, NULL);
 		if (dl_peak_find(p, nfft / 2 + 1, 0, nfft / 2, 1, 1, &pk) != 1)
 			return INFINITY;
 		worst = fmax(worst, fabs(pk.bin * n / nfft - f0 * n));
@@ -341,7 +431,7 @@ static void test_ridges(void)
 		dl_peak pk[8];
 		double pf[8], pv[8], f[2], v[2], t = dl_stft_time(s, j), fi = f0 + k * t;
 		int found[2], np;
-		dl_stft_frame(s, x + j * (nperseg - nperseg / 8), p);
+		dl_stft_frame(s, x + j * (nperseg - nperseg / 8), p, NULL);
 		np = dl_peak_find(p, 257, 1, 255, 1, 8, pk);
 		for (int i = 0; i < np; i++)
 			pf[i] = pk[i].bin * fs / nperseg, pv[i] = pk[i].value;
@@ -380,6 +470,8 @@ int main(void)
 	test_windows();
 	test_detrend();
 	test_stft();
+	test_stft_limits();
+	test_stft_header();
 	test_peaks();
 	test_ridges();
 	return done_testing();
