@@ -38,7 +38,7 @@ typedef struct dl_drive_modes_opts {
 	int samples;             /* of the system per period, >= 2 */
 	int order;               /* Fourier order kept, <= samples / 2; -1: samples / 2 */
 	int hill, H;             /* Hill's method with harmonics 0..H instead of Floquet's */
-	dl_floquet_opts fo;      /* Floquet's; fo.nsamp > 0 (the caller's choice per point) */
+	dl_floquet_opts fo;      /* Floquet's; fo.nsamp 0: dl_floquet_mode_samples at the point's speed */
 } dl_drive_modes_opts;
 
 typedef struct dl_drive_mode {
@@ -64,8 +64,9 @@ void dl_drive_modes_opts_default(dl_drive_modes_opts *o);
 
 /* The solvers by name, index = hill: "floquet", "hill", NULL. */
 extern const char *const dl_drive_solver_names[];
-/* Header lines of o: about, solver, harmonics (Hill) or rtol (Floquet),
- * samples, order (the one used when o->order is -1). */
+/* Header lines of o: about, solver, harmonics (Hill) or scheme and rtol
+ * (Floquet: the scheme's own tolerance), samples, order (the one used when
+ * o->order is -1). */
 void dl_drive_modes_header(dl_writer *w, const dl_drive_modes_opts *o);
 
 /* The modes of m at mean input speed Omega (drive torque Dg Omega - T_Lc

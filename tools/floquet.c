@@ -2,20 +2,23 @@
  * periodic linear system, with the consistency checks theory gives.
  *
  * Synopsis
- *   floquet [--method cvode-adams|cvode-bdf|arkode-erk] [--rtol R] [--atol A]
+ *   floquet [--scheme gauss|cvode] [--method cvode-adams|cvode-bdf|arkode-erk]
+ *           [--rtol R] [--atol A]
  *           [--max-steps N] [--mode-samples N] [--fixed MU]...
  *           [--digits N] [-o FILE] [FILE]
  *
  * The maths (docs/floquet.md, lib/floquet.h)
  *   s = (x, x'), s' = A(t) s, A = [0 I; -M^-1 K  -M^-1 C], period T = 2 pi/w.
- *   Monodromy Phi(T): Phi' = A Phi, Phi(0) = I, all 2n columns in one ODE
- *   of size (2n)^2, stopped exactly at T.  Multipliers mu = eig Phi(T)
+ *   Monodromy Phi(T): Phi' = A Phi, Phi(0) = I, all 2n columns together, by
+ *   Gauss-Legendre collocation (order 6, steps doubled until the estimated
+ *   error is below rtol; Richardson-extrapolated) or by CVODE (--scheme
+ *   cvode, the reference), stopped exactly at T.  Multipliers mu = eig Phi(T)
  *   (LAPACK dgeev); exponents lambda = Log(mu)/T + i k w on the branch k
  *   whose Floquet mode's periodic part is dominated by its mean (column
  *   'dominance': that harmonic's energy share, 1 = pure); f_hz = Im lambda /
  *   2 pi.  Stable when every |mu| < 1; stability_margin = 1 - max |mu|.
- *   Checks in the header: Liouville, det Phi(T) = exp(int_0^T tr A dt)
- *   (relative residual), and for each multiplier theory fixes (header key
+ *   Checks in the header: Liouville, log|det Phi(T)| = int_0^T tr A dt
+ *   (relative residual; a bound when a multiplier is unresolved), and for each multiplier theory fixes (header key
  *   fixed_multipliers of the input, e.g. the driveline's rigid-body 1, or
  *   --fixed MU) the distance of the nearest computed one.
  *
@@ -56,9 +59,11 @@ static void usage(FILE *f)
 	fprintf(f,
 	        "usage: floquet [options] [FILE]\n"
 	        "Floquet multipliers, exponents and natural frequencies of a periodic linear system.\n\n"
-	        "  --method NAME           cvode-adams (default), cvode-bdf, arkode-erk\n"
-	        "  --rtol R, --atol A      integrator tolerances (default 1e-13, 1e-15)\n"
-	        "  --max-steps N           steps allowed between two mode samples\n"
+	        "  --scheme NAME           gauss (default: Gauss-Legendre, order 6) or cvode (the reference)\n"
+	        "  --method NAME           cvode-adams (default), cvode-bdf, arkode-erk (implies --scheme cvode)\n"
+	        "  --rtol R, --atol A      cvode's tolerances (default 1e-13, 1e-15); gauss: R bounds the\n"
+	        "                          estimated relative error of Phi(T) (default 1e-12)\n"
+	        "  --max-steps N           steps allowed between two mode samples (gauss: per period)\n"
 	        "  --mode-samples N        samples of each mode's periodic part (power of 2, default 64)\n"
 	        "  --fixed MU              a multiplier theory fixes: report its drift (repeatable;\n"
 	        "                          the input's fixed_multipliers header adds to these)\n"
@@ -70,24 +75,34 @@ static void usage(FILE *f)
 	        "Example: linearize --model mathieu --set a=1 --set q=0.5 | fourier-approx -n 4 | floquet\n");
 }
 
-enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS };
+enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS, O_SCHEME };
 
 static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
 	options *o = ctx;
 	long l;
 	double d;
+	int i;
 	switch (c) {
+	case O_SCHEME:
+		if (dl_cli_choice("scheme", arg, dl_floquet_scheme_names, &i, e) != 0)
+			return -1;
+		o->fo.scheme = (dl_floquet_scheme)i;
+		return 1;
 	case O_METHOD:
 		if (dl_integ_method_parse(arg, &o->fo.method) != 0)
 			return dl_err_set(e, DL_EUSAGE, "--method %s: want cvode-adams, cvode-bdf or arkode-erk", arg), -1;
+		o->fo.scheme = DL_FLOQ_CVODE;
 		return 1;
 	case O_RTOL:
 	case O_ATOL:
 		if (dl_parse_double(arg, &d) != 0 || !(d > 0) || d >= 1)
 			return dl_err_set(e, DL_EUSAGE, "--%s %s: want a tolerance in (0, 1)", c == O_RTOL ? "rtol" : "atol",
 			                  arg), -1;
-		*(c == O_RTOL ? &o->fo.rtol : &o->fo.atol) = d;
+		if (c == O_RTOL)
+			o->fo.rtol = o->fo.tol = d;   /* each scheme reads its own */
+		else
+			o->fo.atol = d;
 		return 1;
 	case O_MAXSTEPS: return dl_cli_long("max-steps", arg, 1, LONG_MAX, &o->fo.max_steps, e) == 0 ? 1 : -1;
 	case O_MODES:
@@ -110,7 +125,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 }
 
 static const struct option longopts[] = {
-	{"method", 1, 0, O_METHOD}, {"rtol", 1, 0, O_RTOL}, {"atol", 1, 0, O_ATOL}, {"max-steps", 1, 0, O_MAXSTEPS},
+	{"scheme", 1, 0, O_SCHEME}, {"method", 1, 0, O_METHOD}, {"rtol", 1, 0, O_RTOL}, {"atol", 1, 0, O_ATOL}, {"max-steps", 1, 0, O_MAXSTEPS},
 	{"mode-samples", 1, 0, O_MODES}, {"fixed", 1, 0, O_FIXED}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
 	DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 
@@ -141,7 +156,7 @@ int main(int argc, char **argv)
 	if ((code = dl_floquet_compute(&L, &o.fo, &F, &e)) != DL_OK) {
 		dl_err_prefix(&e, "%s: monodromy over T = %.9g s", dl_reader_name(L.hdr), F.T);
 		if (code == DL_ENUM)
-			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg), " (try --method cvode-bdf or a looser --rtol)");
+			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg), " (try --method cvode-bdf, --scheme gauss or a looser --rtol)");
 		goto out;
 	}
 	if (!(w = dl_writer_open_tool(o.out, o.digits, dl_prog(), DL_VERSION, &e))) {
@@ -150,18 +165,25 @@ int main(int argc, char **argv)
 	}
 	dl_writer_meta_from(w, L.hdr, "in.");
 	dl_writer_meta(w, "in.file", "%s", dl_reader_name(L.hdr));
-	dl_writer_meta(w, "method", "%s", dl_integ_method_name(o.fo.method));
-	dl_writer_meta_double(w, "rtol", o.fo.rtol);
-	dl_writer_meta_double(w, "atol", o.fo.atol);
+	dl_writer_meta(w, "scheme", "%s", dl_floquet_scheme_name(o.fo.scheme));
+	if (o.fo.scheme == DL_FLOQ_CVODE) {
+		dl_writer_meta(w, "method", "%s", dl_integ_method_name(o.fo.method));
+		dl_writer_meta_double(w, "rtol", o.fo.rtol);
+		dl_writer_meta_double(w, "atol", o.fo.atol);
+	} else
+		dl_writer_meta_double(w, "rtol", o.fo.tol);
 	dl_writer_meta(w, "mode_samples", "%d", o.fo.nsamp);
 	dl_writer_meta(w, "ndof", "%d", F.n);
 	dl_writer_meta_double(w, "omega", F.omega);
 	dl_writer_meta_double(w, "period", F.T);
 	dl_writer_meta(w, "integrator_steps", "%ld", F.stats.steps);
 	dl_writer_meta(w, "integrator_rhs_evals", "%ld", F.stats.rhs_evals);
-	dl_writer_comment(w, "Liouville: det Phi(T) against exp(int_0^T tr A dt)");
+	dl_writer_comment(w, "Liouville: log|det Phi(T)| against int_0^T tr A dt (lib/floquet.h)");
 	dl_writer_meta_double(w, "liouville_det", F.det);
 	dl_writer_meta_double(w, "liouville_exp_int_trA", exp(F.trA_int));
+	dl_writer_meta_double(w, "liouville_log_abs_det", F.log_det);
+	dl_writer_meta_double(w, "liouville_int_trA", F.trA_int);
+	dl_writer_meta(w, "liouville_unresolved", "%d", F.liouville_unresolved);
 	dl_writer_meta_double(w, "liouville_rel_residual", F.liouville_rel);
 	for (int i = 0; i < nfixed; i++) {
 		int j = dl_floquet_nearest(&F, fixed[i]);
@@ -171,8 +193,7 @@ int main(int argc, char **argv)
 		snprintf(k, sizeof k, "fixed_mu_%d_drift", i + 1);
 		dl_writer_meta_double(w, k, cabs(F.mu[j] - fixed[i]));
 	}
-	/* |mu| = 1 within what the Liouville residual says we can resolve */
-	tolmu = fmax(10 * F.liouville_rel, 100 * o.fo.rtol);
+	tolmu = F.mu_tol;   /* |mu| = 1 within what the Liouville residual says we can resolve */
 	dl_writer_meta_double(w, "max_abs_mu", F.max_abs_mu);
 	dl_writer_meta_double(w, "stability_margin", 1 - F.max_abs_mu);
 	dl_writer_meta_double(w, "marginal_tolerance", tolmu);
