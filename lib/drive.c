@@ -147,7 +147,8 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 			return dl_err_set(e, DL_EUSAGE, "the gain rule gives Kp = %g < 0 (f_c = %g Hz is below what the "
 			                  "plant's own damping gives): raise pid_fc or set Kp", d->Kp, d->fc);
 		d->x.i1 = d->x.nx++;
-		d->x.d1 = d->x.nx++;
+		if (d->Kd != 0)  /* the filter is a state only when its output is used */
+			d->x.d1 = d->x.nx++;
 		d->pid2 = d->Kp2 != 0 || d->Ki2 != 0 || d->Kd2 != 0;
 		if (d->Ki2 != 0)
 			d->x.i2 = d->x.nx++;
@@ -185,7 +186,7 @@ typedef struct {
 static void pid_eval(const dl_drive *d, double t, const double *z, const double *zd, const double *x, pid_sig *s)
 {
 	s->e1 = omega_ref(d, t) - zd[DL_Z_PHI];
-	s->D1 = (s->e1 - x[d->x.d1]) / d->Tf;
+	s->D1 = d->x.d1 >= 0 ? (s->e1 - x[d->x.d1]) / d->Tf : 0;
 	s->e2 = s->de2 = 0;
 	if (d->pid2) {
 		s->e2 = d->delta0 + d->delta0_rate * t - z[DL_Z_DELTA];
@@ -222,7 +223,8 @@ void dl_drive_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const
 		out = mode->sat ? mode->sat * u_limit(d) : s.u;
 		if (xdot) {
 			xdot[d->x.i1] = mode->clamp ? 0 : s.e1;
-			xdot[d->x.d1] = s.D1;
+			if (d->x.d1 >= 0)
+				xdot[d->x.d1] = s.D1;
 			if (d->x.i2 >= 0)
 				xdot[d->x.i2] = mode->clamp ? 0 : s.e2;
 		}
@@ -316,6 +318,8 @@ void dl_drive_header(dl_writer *w, const dl_drive *d)
 	dl_writer_meta_double(w, "Ki", d->Ki);
 	dl_writer_meta_double(w, "Kd", d->Kd);
 	dl_writer_meta_double(w, "pid_Tf", d->Tf);
+	dl_writer_meta_double(w, "pid_fc", d->fc);
+	dl_writer_meta_double(w, "pid_zeta", d->zeta);
 	dl_writer_meta_double(w, "Kp2", d->Kp2);
 	dl_writer_meta_double(w, "Ki2", d->Ki2);
 	dl_writer_meta_double(w, "Kd2", d->Kd2);

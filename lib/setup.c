@@ -89,6 +89,8 @@ void dl_setup_write_header(dl_writer *w, const dl_params *p, const dl_model *m)
 	char b[64];
 	dl_writer_meta(w, "model", "%s", m->def->name);
 	for (int i = 0; i < p->n; i++) {
+		if (dl_drive_owner(p->spec[i].key))
+			continue;  /* the drive's header writes its keys, resolved (lib/drive.c) */
 		if (isnan(p->val[i]))
 			snprintf(b, sizeof b, "derived");
 		else

@@ -37,8 +37,8 @@ int dl_setup_option(dl_setup *s, int c, const char *arg, dl_err *e);
  * Errors name file:line:key or --set; a key of another drive says so. */
 int dl_setup_model(const dl_setup *s, dl_params *p, dl_model *m, dl_err *e);
 
-/* "# model = 3dof", every parameter with where it came from, and the
- * derived quantities. */
+/* "# model = 3dof", every model parameter, and the derived quantities
+ * (a drive's keys are written by dl_drive_header, resolved). */
 void dl_setup_write_header(dl_writer *w, const dl_params *p, const dl_model *m);
 
 #endif

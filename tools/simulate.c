@@ -3,6 +3,7 @@
  * Synopsis
  *   simulate [--model 2dof|3dof] [-p FILE]... [--set key=value]...
  *            [--torque NM | --accel A] [--no-compensation]
+ *            [--drive torque|dc|pid|pid-dc] [--voltage V] [--ref-accel A] [--ref-max W]
  *            [--delta-init-deg D] [--twist-init-deg P] [--speed-init W]
  *            [--t-end S] [--rate HZ] [--rtol R] [--atol A]
  *            [--method cvode-adams|cvode-bdf|arkode-erk] [--max-steps N]
@@ -11,7 +12,9 @@
  * The maths (docs/model.md): Lagrange's equations of the 3-DOF model
  * q = (phi, delta, twist) or the 2-DOF model q = (phi, twist), delta
  * prescribed, under a constant drive torque Tm = T0 - T_Lc (seed eq. 3.6;
- * T0 from --torque, or --accel a: T0 = a (J1 + J2 + J3)) against the load
+ * T0 from --torque, or --accel a: T0 = a (J1 + J2 + J3)) or another drive
+ * of lib/drive.h (a DC motor, a PID on the torque or on the voltage; their
+ * columns Omega_ref err Va ia u Pel Pcu Pmech follow) against the load
  * T_L = -Dg dthetaL + T_Lc.  delta0(t) = delta0 + delta0_rate t.
  *
  * Output columns (SI, radians), one row per sample at t = i / rate:
@@ -45,13 +48,17 @@ static void usage(FILE *f)
 {
 	fprintf(f,
 	        "usage: simulate [options]\n"
-	        "Time response of the torque-driven misaligned Cardan driveline.\n\n"
+	        "Time response of the driven misaligned Cardan driveline.\n\n"
 	        "  --model 2dof|3dof       model (default 3dof)\n"
 	        "  -p, --params FILE       parameter file (several stack, later wins)\n"
 	        "  -s, --set KEY=VALUE     override one parameter\n"
 	        "  --torque NM             constant drive torque T0 [N m] (default 31.168, the seed's)\n"
 	        "  --accel A               T0 = A (J1+J2+J3): torque accelerating the rigid driveline at A rad/s^2\n"
 	        "  --no-compensation       Tm = T0 (default Tm = T0 - T_Lc, seed eq. 3.6)\n"
+	        "  --drive NAME            torque (default), dc, pid, pid-dc (lib/drive.h, docs/drives.md)\n"
+	        "  --voltage V             dc: the constant supply voltage [V]\n"
+	        "  --ref-accel A           pid, pid-dc: reference ramp Omega_ref = A t [rad/s^2] (default 2)\n"
+	        "  --ref-max W             pid, pid-dc: hold the reference at W [rad/s] (default: no hold)\n"
 	        "  --delta-init-deg D      delta(0) (3-DOF; default delta0)\n"
 	        "  --twist-init-deg P      twist(0) (default twist0)\n"
 	        "  --speed-init W          initial input speed [rad/s] (default 0)\n"
