@@ -22,7 +22,13 @@ static double drive_torque(const rhs_ctx *c, double t, const double *q, const do
 	dl_drive_out o;
 	if (!c->drive)
 		return c->Tm;
-	dl_model_full(c->m, t, q, qd, z, zd);
+	if (c->drive->pid2) {
+		dl_model_full(c->m, t, q, qd, z, zd);
+	} else {  /* only the input speed is used: skip the full coordinates */
+		z[DL_Z_PHI] = q[0];
+		zd[DL_Z_PHI] = qd[0];
+		z[DL_Z_DELTA] = zd[DL_Z_DELTA] = z[DL_Z_TWIST] = zd[DL_Z_TWIST] = 0;
+	}
 	dl_drive_eval(c->drive, &c->mode, t, z, zd, x, out ? out : &o, xdot);
 	return (out ? out : &o)->Tm;
 }
