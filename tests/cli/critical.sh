@@ -12,8 +12,8 @@ FAST="--speed-init 370 --rtol 1e-7 --atol 1e-10"
 # bisection: table, header, bracket
 "$C" --method bisect -p "$P/supercritical.par" $FAST --t-end 10 --tol-deg 3 --dg-multiples 1,2 >"$T_TMP/b" 2>"$T_TMP/err"
 t_ok $? "bisect runs on the supercritical set"
-grep -q '^# columns: case Dg_multiple delta0_crit_deg method bracket_deg lo_deg hi_deg t_horizon\[s\]' "$T_TMP/b"
-t_ok $? "columns named as the issue asks"
+grep -q '^# columns: case Dg_multiple delta0_crit_deg method bracket_deg lo_deg hi_deg t_horizon\[s\] omega_r\[rad/s\] runs$' "$T_TMP/b"
+t_ok $? "columns named as the issue asks, no run times among them"
 grep -q '^# t_horizon = 10$' "$T_TMP/b" && grep -q '^# rule: passage when the mean output speed' "$T_TMP/b"
 t_ok $? "the horizon and the rule are in the header"
 [ "$(grep -vc '^#' "$T_TMP/b")" -eq 2 ]
@@ -28,6 +28,28 @@ awk '!/^#/ && NF { v[++n] = $3 } END { exit !(n == 2 && v[2] < v[1]) }' "$T_TMP/
 t_ok $? "a larger viscous load lowers the critical angle (seed's trend)"
 [ ! -s "$T_TMP/err" ]
 t_ok $? "silent on stderr without --progress"
+"$C" --method bisect -p "$P/supercritical.par" $FAST --t-end 10 --tol-deg 3 --dg-multiples 1,2 --timings >"$T_TMP/b2" 2>"$T_TMP/err"
+cmp -s "$T_TMP/b" "$T_TMP/b2" && [ "$(grep -c ' s CPU, .* s wall$' "$T_TMP/err")" -eq 2 ]
+t_ok $? "identical runs give identical bytes; --timings: one line per row on stderr only"
+
+# a start around a guess ends in the same leaf with fewer runs (lib/critical.h section 4)
+"$C" --method bisect -p "$P/supercritical.par" $FAST --t-end 10 --tol-deg 3 --dg-multiples 1,2 --guess-deg 7.9 >"$T_TMP/g"
+t_ok $? "bisect --guess-deg runs"
+[ "$(grep -v '^#' "$T_TMP/b" | cut -d' ' -f1-9)" = "$(grep -v '^#' "$T_TMP/g" | cut -d' ' -f1-9)" ]
+t_ok $? "--guess-deg: the same rows as the full bracket (all but runs)"
+grep -v '^#' "$T_TMP/b" >"$T_TMP/rb"
+grep -v '^#' "$T_TMP/g" | paste -d' ' "$T_TMP/rb" - | awk 'NF { n++; if (!($20 < $10)) bad = 1 } END { exit bad || n != 2 }'
+t_ok $? "--guess-deg: fewer runs"
+grep -q '^# start = leaves around --guess-deg 7.9' "$T_TMP/g"
+t_ok $? "--guess-deg: the start is in the header"
+# the orbit criterion's root by Brent (GSL) from two nodes: its leaf, its ends verified
+"$C" --method orbit --model 2dof -p "$P/supercritical.par" --lo-deg 8 --hi-deg 11 --tol-deg 1 --bracket-from-orbit >"$T_TMP/o"
+t_ok $? "orbit --bracket-from-orbit runs"
+awk '/^# Tm = / { Tm = $4 }
+	/orbit: lo .* around the orbit criterion.s root .*\(3 peak searches\)$/ { p1 = $12; p2 = $22 }
+	!/^#/ && NF { k = ($6 - 8) / 0.75; if ($5 != 0.75 || k != int(k)) bad = 1; if ($10 != 5) bad = 1 }
+	END { exit bad || !(p1 < Tm && Tm < p2) }' "$T_TMP/o"
+t_ok $? "--bracket-from-orbit: a leaf of [8, 11] (width 0.75), peak below Tm at lo, above at hi; 3 + 2 peak searches"
 
 # slope: a fast drift, a short tail
 "$C" --method slope -p "$P/supercritical.par" $FAST --drift -1 --block 0.5 --after 3 >"$T_TMP/s" 2>"$T_TMP/err"
@@ -47,6 +69,16 @@ t_run "slope without passage: exit 3" 3 "no passage by t = " \
 t_run "integrator failure: exit 3" 3 "failed at t = " \
 	"$C" --method bisect $FAST --t-end 5 --max-steps 3
 
+# a window longer than the horizon, or than the samples: refused, never a verdict on NaN
+t_run "--window longer than --t-end: exit 2" 2 "--window 200 s is longer than the horizon --t-end 150 s" \
+	"$C" --method bisect --window 200
+t_run "slope: --window longer than the run: exit 2" 2 "longer than the run's horizon 2 s" \
+	"$C" --method slope -p "$P/supercritical.par" --t-end 2 --window 5
+t_run "--window longer than the samples: exit 2" 2 "the samples span 1 s, less than the running-mean window 1.04 s" \
+	"$C" --method bisect -p "$P/supercritical.par" $FAST --t-end 1.05 --rate 1 --window 1.04
+! grep -q nan "$T_TMP/err" "$T_TMP/out"
+t_ok $? "...and no nan anywhere"
+
 # command line: exit 2
 t_run "--method is required" 2 "--method slope|bisect|orbit is required" "$C"
 t_run "bad --method" 2 "--method rk4: use slope, bisect or orbit" "$C" --method rk4
@@ -55,6 +87,10 @@ t_run "bad --dg-multiples" 2 "--dg-multiples '1,x'" "$C" --method bisect --dg-mu
 t_run "non-positive Dg multiple" 2 "-1 is not positive" "$C" --method bisect --dg-multiples 1,-1
 t_run "empty bracket" 2 "want 0 <= lo < hi < 90" "$C" --method bisect --lo-deg 5 --hi-deg 5
 t_run "positive drift" 2 "--drift 1: must be negative" "$C" --method slope --drift 1
+t_run "--bracket-from-orbit with slope" 2 "--bracket-from-orbit: for --method bisect or orbit, not slope" \
+	"$C" --method slope --bracket-from-orbit
+t_run "--guess-deg with --bracket-from-orbit" 2 "exclude each other" "$C" --method bisect --guess-deg 9 --bracket-from-orbit
+t_run "--guess-deg outside the bracket" 2 "--guess-deg 20: outside the bracket [2, 15]" "$C" --method bisect --guess-deg 20
 t_run "every error reported" 2 "--t-end 'abc'" "$C" --method bisect --t-end abc --tol-deg 0
 grep -q -- "--tol-deg 0: must be positive" "$T_TMP/err"
 t_ok $? "...including the second one"

@@ -152,7 +152,10 @@ static int classify_curve(const dl_crit_rule *r, angle_fn th, const double *par,
 		if (cls != DL_CRIT_UNDECIDED)
 			break;
 	}
-	dl_crit_classifier_verdict(c, t_end, v);
+	if (dl_crit_classifier_verdict(c, t_end, v, &e) != DL_OK) {
+		dl_crit_classifier_free(c);
+		return -1;
+	}
 	dl_crit_classifier_free(c);
 	return 0;
 }
@@ -287,6 +290,104 @@ static void test_bisect(void)
 	ok(dl_crit_bisect(toy_classify, &ty, 5, 5, 0.01, &br, &e) == DL_EUSAGE, "bisect: empty bracket refused");
 }
 
+/* ---- bisection from a guess (critical.h section 4) ---- */
+
+static void test_bisect_from(void)
+{
+	/* Every start must end in the full bisection's leaf, bit for bit:
+	 * the leaves are nodes of one tree, and the toy is monotone. */
+	static const double starts[][2] = {
+		{7.0, 7.1},    /* straddles */
+		{7.04, 7.06},  /* straddles narrowly */
+		{3, 3.5},      /* both pass: widened upwards */
+		{12, 13},      /* both captured: widened downwards */
+		{2, 15},       /* the full bracket */
+		{14.9, 15},    /* at the top end */
+	};
+	toy ty = {0, 0};
+	dl_crit_bisect_result full, br;
+	dl_err e = {0};
+	double L, H;
+	int same = 1, code;
+
+	dl_crit_bisect(toy_classify, &ty, 2, 15, 0.01, &full, &e);
+	dl_crit_bisect_leaf(2, 15, 0.01, 7.05, &L, &H);
+	ok(L == full.lo && H == full.hi, "bisect leaf of 7.05: [%.17g, %.17g], the full bisection's bracket exactly", L,
+	   H);
+	for (size_t i = 0; i < sizeof starts / sizeof starts[0]; i++) {
+		ty.calls = 0;
+		code = dl_crit_bisect_from(toy_classify, &ty, 2, 15, 0.01, starts[i][0], starts[i][1], &br, &e);
+		if (code != DL_OK || br.lo != full.lo || br.hi != full.hi || br.runs != ty.calls ||
+		    br.vlo.cls != DL_CRIT_PASSAGE || br.vhi.cls != DL_CRIT_CAPTURE) {
+			same = 0;
+			diag("start [%g, %g]: code %d (%s), [%.17g, %.17g], %d runs", starts[i][0], starts[i][1], code,
+			     code ? e.msg : "", br.lo, br.hi, br.runs);
+		}
+		if (i == 0)  /* a, b on leaf ends 787 and 804 of 2048 (width 13/2048): 17 leaves between */
+			ok(br.runs <= 2 + 5, "bisect from [7.0, 7.1]: at most 2 + ceil(log2 17) = 7 runs instead of 13 (got %d)",
+			   br.runs);
+		if (i == 4)
+			ok(br.runs == 13, "bisect from the full bracket: the 13 runs of dl_crit_bisect (got %d)", br.runs);
+	}
+	ok(same, "bisect from 6 starts (straddling, below, above, full, at the end): the full bisection's leaf, "
+	   "verdicts of its ends run");
+	ty.all_capture = 1;
+	code = dl_crit_bisect_from(toy_classify, &ty, 2, 15, 0.01, 7, 7.1, &br, &e);
+	ok(code == DL_ENUM && strstr(e.msg, "does not straddle") && strstr(e.msg, "delta0 = 2 deg: capture"),
+	   "bisect from a guess, no threshold: widened to lo, then refused naming lo (%s)", e.msg);
+	ok(dl_crit_bisect_from(toy_classify, &ty, 2, 15, 0.01, 7.1, 7, &br, &e) == DL_EUSAGE &&
+	       dl_crit_bisect_from(toy_classify, &ty, 2, 15, 0.01, 1, 7, &br, &e) == DL_EUSAGE,
+	   "bisect from a guess: a >= b, or a start outside [lo, hi], refused");
+}
+
+/* ---- options and NaN-free decisions ---- */
+
+static void test_opts(void)
+{
+	const dl_crit_method *bis = dl_crit_method_find("bisect"), *slope = dl_crit_method_find("slope");
+	dl_crit_opts o;
+	dl_err e = {0};
+	char name[64];
+
+	ok(bis && slope && dl_crit_method_find("orbit") && !dl_crit_method_find("rk4") && dl_crit_nmethods == 3,
+	   "method table: slope, bisect, orbit");
+	dl_crit_opts_default(&o);
+	ok(dl_crit_opts_check(bis, &o, &e) == DL_OK && o.run.sim.t_end == DL_CRIT_T_END && o.lo == DL_CRIT_LO_DEG,
+	   "default options pass the checks");
+	o.rule.window = 200;
+	ok(dl_crit_opts_check(bis, &o, &e) == DL_EUSAGE && strstr(e.msg, "--window 200 s is longer than the horizon"),
+	   "a window longer than the horizon is refused (%s)", e.msg);
+	dl_crit_opts_default(&o);
+	o.guess = 1;
+	ok(dl_crit_opts_check(slope, &o, &e) == DL_EUSAGE && strstr(e.msg, "not slope"),
+	   "--bracket-from-orbit with slope refused (%s)", e.msg);
+	dl_crit_opts_default(&o);
+	o.guess_deg = 20;
+	ok(dl_crit_opts_check(bis, &o, &e) == DL_EUSAGE && strstr(e.msg, "outside the bracket"),
+	   "--guess-deg outside [lo, hi] refused (%s)", e.msg);
+
+	dl_crit_case_name(name, sizeof name, NULL, "datasets/params/supercritical.par");
+	ok(!strcmp(name, "supercritical"), "case name: the -p file's base name without .par (%s)", name);
+	dl_crit_case_name(name, sizeof name, "mine", "x.par");
+	ok(!strcmp(name, "mine"), "case name: --case wins");
+	dl_crit_case_name(name, sizeof name, NULL, NULL);
+	ok(!strcmp(name, "default"), "case name: default without -p");
+	dl_crit_case_name(name, sizeof name, NULL, "dir/a b.par");
+	ok(!strcmp(name, "case"), "case name: a blank in the file name gives 'case'");
+
+	/* no verdict without one running mean (the decision would be on NaN) */
+	{
+		dl_crit_rule r = dl_crit_rule_default(400);
+		dl_crit_classifier *c = dl_crit_classifier_alloc(&r, &e);
+		dl_crit_verdict v;
+		for (int i = 0; i < 5; i++)
+			dl_crit_classifier_push(c, 0.1 * i, 10.0 * i, &e);
+		ok(dl_crit_classifier_verdict(c, 0.4, &v, &e) == DL_EUSAGE && strstr(e.msg, "no verdict"),
+		   "classifier: 0.4 s of samples, 1 s window: no verdict (%s)", e.msg);
+		dl_crit_classifier_free(c);
+	}
+}
+
 /* ---- resonance speed and a real run ---- */
 
 static dl_model make(const char *name, const char *const *sets, int nset)
@@ -341,6 +442,11 @@ static void test_run(void)
 	o.t_end = 2;
 	code = dl_crit_run(&m, &o, &r, &v, &e);
 	ok(code == DL_OK && v.cls == DL_CRIT_CAPTURE && v.t == 2, "dl_crit_run: no passage by a 2 s horizon: capture");
+	ok(code == DL_OK && isfinite(v.wbar), "dl_crit_run: the capture's mean speed is a number (%g rad/s)", v.wbar);
+	r.window = 3;
+	code = dl_crit_run(&m, &o, &r, &v, &e);
+	ok(code == DL_EUSAGE && strstr(e.msg, "shorter than the running-mean window"),
+	   "dl_crit_run: a 3 s window on a 2 s horizon is refused before the run (%s)", e.msg);
 }
 
 int main(void)
@@ -351,6 +457,8 @@ int main(void)
 	test_slope_errors();
 	test_classifier();
 	test_bisect();
+	test_bisect_from();
+	test_opts();
 	test_resonance();
 	test_run();
 	return done_testing();
