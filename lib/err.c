@@ -1,7 +1,7 @@
 /* err.c: see err.h. */
 #include "err.h"
 
-#include <stdio.h>
+#include <stdio.h>  /* vsnprintf */
 #include <string.h>
 
 int dl_err_set(dl_err *e, int code, const char *fmt, ...)
@@ -37,9 +37,4 @@ void dl_err_clear(dl_err *e)
 		e->code = DL_OK;
 		e->msg[0] = '\0';
 	}
-}
-
-void dl_err_print(const char *prog, const dl_err *e)
-{
-	fprintf(stderr, "%s: %s\n", prog, e->msg[0] ? e->msg : "unknown error");
 }

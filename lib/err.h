@@ -3,7 +3,8 @@
  * The library never prints and never exits.  A function that can fail takes a
  * dl_err * as its last argument, fills it on failure and returns the code.  A
  * tool turns the filled value into one line on stderr, "tool: message", and
- * exits with the code.  Codes double as exit statuses (docs/streams.md, "Exit codes"):
+ * exits with the code (lib/cli.h: dl_cli_exit, dl_cli_error; with the stream
+ * writer, the only code in lib/ that writes to a standard stream).  Codes double as exit statuses (docs/streams.md, "Exit codes"):
  *
  *   DL_OK      0  success
  *   DL_EDATA   1  bad input data: a stream, a parameter file, a value
@@ -35,7 +36,5 @@ int dl_err_prefix(dl_err *e, const char *fmt, ...)
 
 void dl_err_clear(dl_err *e);
 
-/* Tool side: print "prog: msg" to stderr. */
-void dl_err_print(const char *prog, const dl_err *e);
 
 #endif
