@@ -42,7 +42,7 @@ $(BUILD)/bin/%: $(BUILD)/tools/%.o $(LIBDL)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS_ALL) $< $(LIBDL) $(LDLIBS_ALL) -o $@
 
-TEST_HELPERS := $(BUILD)/tests/unit/tap.o $(BUILD)/tests/unit/testmodel.o
+TEST_HELPERS := $(BUILD)/tests/unit/tap.o $(BUILD)/tests/unit/testmodel.o $(BUILD)/tests/unit/scratch.o
 $(BUILD)/tests/%: $(BUILD)/tests/unit/%.o $(TEST_HELPERS) $(LIBDL)
 	@mkdir -p $(@D)
 	$(CC) $(LDFLAGS_ALL) $< $(TEST_HELPERS) $(LIBDL) $(LDLIBS_ALL) -o $@
@@ -51,6 +51,9 @@ $(BUILD)/tests/unit/tap.o: tests/tap.c tests/tap.h
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS_ALL) -Itests $(CFLAGS_ALL) -c $< -o $@
 $(BUILD)/tests/unit/testmodel.o: tests/testmodel.c tests/testmodel.h lib/setup.h lib/model.h
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS_ALL) -Itests $(CFLAGS_ALL) -c $< -o $@
+$(BUILD)/tests/unit/scratch.o: tests/scratch.c tests/scratch.h
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS_ALL) -Itests $(CFLAGS_ALL) -c $< -o $@
 $(BUILD)/tests/unit/%.o: tests/unit/%.c

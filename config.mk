@@ -15,7 +15,18 @@ CPPFLAGS_ALL = -Ilib -DDL_VERSION='"$(VERSION)"' $(shell pkg-config --cflags $(P
 LDLIBS_ALL   = $(SUNDIALS_LIBS) $(shell pkg-config --libs $(PKGS)) -lm
 ifeq ($(SAN),1)
 OPT      = -O1 -g -fno-omit-frame-pointer
-SANFLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined
+# GCC's "undefined" leaves out float-cast-overflow (a double outside an
+# integer type's range converted to it: issue 10, fault L); named here.
+SANFLAGS = -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=undefined,float-cast-overflow
+endif
+# The libFuzzer build (mk/harden.mk, make fuzz): clang, instrumented for
+# coverage and checked by ASan and UBSan; the text line cap lowered to 4 kB
+# so that the fuzzer's short inputs reach the over-long-line paths.
+ifeq ($(SAN),fuzz)
+OPT      = -O1 -g -fno-omit-frame-pointer
+SANFLAGS = -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+WARN    += -Wno-unknown-warning-option
+CPPFLAGS_ALL += -DDL_LINE_MAX=4096
 endif
 CFLAGS_ALL  = -std=c11 -D_DEFAULT_SOURCE $(OPT) -g $(WARN) $(SANFLAGS) $(CFLAGS)
 LDFLAGS_ALL = $(SANFLAGS) $(LDFLAGS)

@@ -122,6 +122,10 @@ int dl_eig_pencil(int n, const double *A, const double *B, double complex *lambd
 	memcpy(b, B, (size_t)n * n * sizeof *b);
 	na = fro(n, A);
 	nb = fro(n, B);
+	if (!isfinite(na) || !isfinite(nb)) {  /* dggev's result on inf or nan entries is meaningless */
+		code = dl_err_set(e, DL_ENUM, "the pencil has an infinite or NaN entry (an overflow upstream)");
+		goto out;
+	}
 	LAPACK_dggev(&jl, &jr, &N, a, &ld, b, &ld, ar, ai, be, NULL, &ldvl, vr, &ld, &q, &lwork, &info);
 	lwork = info == 0 ? (lapack_int)q : 8 * n;
 	if (lwork < 8 * n)
@@ -144,6 +148,16 @@ int dl_eig_pencil(int n, const double *A, const double *B, double complex *lambd
 			code = dl_err_set(e, DL_ENUM, "dggev: %s failed (INFO = %d)", info == n + 1 ? "dhgeqz" : "dtgevc",
 			                  (int)info);
 		goto out;
+	}
+	for (int j = 0; j < n; j++) {
+		/* alpha = beta = 0 (to working precision): det(A - lambda B) vanishes
+		 * for every lambda, and no eigenvalue means anything */
+		if (cabs(ar[j] + I * ai[j]) <= n * DL_EIG_INF_TOL * DBL_EPSILON * na &&
+		    fabs(be[j]) <= n * DL_EIG_INF_TOL * DBL_EPSILON * nb) {
+			code = dl_err_set(e, DL_ENUM, "the pencil is singular: det(A - lambda B) = 0 for every lambda "
+			                  "(alpha = beta = 0 at eigenvalue %d of %d)", j + 1, n);
+			goto out;
+		}
 	}
 	for (int j = 0; j < n; j++) {
 		double complex al = ar[j] + I * ai[j];

@@ -21,6 +21,14 @@
  * when |lambda| exceeds ||A|| / (DL_EIG_INF_TOL eps ||B||): beyond that a
  * backward-stable result cannot tell it from infinity.  Such entries get
  * finite[j] = 0 and lambda[j] = INFINITY (real part), never alpha/0.
+ *
+ * Singular pencils: when det(A - lambda B) vanishes for every lambda (a
+ * common null vector of A and B, all-zero coefficients), QZ returns a pair
+ * with alpha = beta = 0.  dl_eig_pencil refuses the pencil (DL_ENUM) when
+ * some pair has |alpha| <= n DL_EIG_INF_TOL eps ||A||_F and |beta| <=
+ * n DL_EIG_INF_TOL eps ||B||_F: QZ is backward stable with an error of a
+ * modest multiple of n eps ||.||, so such a pair is that of an exactly
+ * singular pencil within rounding.  Inf or NaN entries are refused too.
  */
 #ifndef DL_EIG_H
 #define DL_EIG_H
@@ -39,7 +47,8 @@ int dl_eig_general(int n, const double *A, double _Complex *w, double _Complex *
  * lambda[j] finite when finite[j] = 1 (see the rule above), V as for
  * dl_eig_general (may be NULL).  *ninf (may be NULL) receives the count of
  * infinite ones.  DL_ENUM when dggev fails (INFO > 0: QZ iteration failed,
- * or INFO = n+1, n+2: dhgeqz or dtgevc failed). */
+ * or INFO = n+1, n+2: dhgeqz or dtgevc failed), when the pencil is singular
+ * or has a non-finite entry (above). */
 int dl_eig_pencil(int n, const double *A, const double *B, double _Complex *lambda, int *finite,
                   double _Complex *V, int *ninf, dl_err *e);
 

@@ -248,7 +248,7 @@ int dl_hill_compute(const dl_ltv *L, const dl_hill_opts *o, dl_hill *R, dl_err *
 	}
 	t0 = now();
 	if ((code = dl_eig_pencil(np, A, Bm, R->lambda, R->finite, V, &R->ninf, e)) != DL_OK) {
-		dl_err_prefix(e, "harmonic balance pencil of size %d", np);
+		dl_err_prefix(e, "harmonic balance pencil of size %d (H = %d)", np, o->seed_form ? 1 : o->H);
 		goto out;
 	}
 	R->secs_eig = now() - t0;

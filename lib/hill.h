@@ -61,7 +61,10 @@ typedef struct dl_hill {
 int dl_hill_pencil(const dl_ltv *L, const dl_hill_opts *o, double **A, double **B, int *np, dl_err *e);
 
 /* Build, solve, select.  R freed by dl_hill_free (also after a failure).
- * DL_ENUM when dggev fails (message says why), DL_ENOMEM. */
+ * DL_ENUM when dggev fails (message says why), when the pencil is singular
+ * (det(M_L lambda^2 + C_L lambda + K_L) = 0 for every lambda: M, C, K all
+ * zero, or with a common null vector, as rank-deficient M and K with C = 0)
+ * or overflows (a huge omega or H: lib/eig.h); DL_ENOMEM. */
 int dl_hill_compute(const dl_ltv *L, const dl_hill_opts *o, dl_hill *R, dl_err *e);
 void dl_hill_free(dl_hill *R);
 

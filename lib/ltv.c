@@ -8,6 +8,7 @@
 
 #include "fft.h"
 #include "num.h"
+#include "text.h"
 
 static const char *const blk_name[4] = { "M", "C", "K", "f" };
 
@@ -19,6 +20,10 @@ int dl_ltv_init(dl_ltv *L, int n, double omega, dl_err *e)
 		return dl_err_set(e, DL_EDATA, "ndof = %d: want 1..%d", n, DL_LTV_MAXDOF);
 	if (!(omega > 0) || !isfinite(omega))
 		return dl_err_set(e, DL_EDATA, "omega = %g: the base frequency must be positive", omega);
+	/* the period and every time t_j = j T / ns in it must be finite: below
+	 * about 3.5e-308 rad/s, 2 pi / omega overflows */
+	if (!isfinite(2 * 3.14159265358979323846 / omega))
+		return dl_err_set(e, DL_EDATA, "omega = %g: the period 2 pi / omega overflows", omega);
 	L->n = n;
 	L->omega = omega;
 	return DL_OK;
@@ -329,7 +334,7 @@ int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e)
 	dl_reader *r;
 	const char *form, *name;
 	double nd, omega, *v = NULL;
-	long nd_l, nrows = 0, *line = NULL;
+	long nrows = 0, *line = NULL;
 	int st, n, ne, nc, fourier, *col = NULL;
 
 	memset(L, 0, sizeof *L);
@@ -345,19 +350,21 @@ int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e)
 		goto fail;
 	}
 	if (strcmp(form, "samples") != 0 && strcmp(form, "fourier") != 0) {
-		st = dl_err_set(e, DL_EDATA, "%s: '# ltv = %s': want samples or fourier", name, form);
+		char q[80];
+		st = dl_err_set(e, DL_EDATA, "%s: '# ltv = %s': want samples or fourier", name,
+		                dl_text_quotes(q, sizeof q, form));
 		goto fail;
 	}
 	fourier = form[0] == 'f';
 	if ((st = dl_reader_meta_double(r, "ndof", &nd, e)) != DL_OK ||
 	    (st = dl_reader_meta_double(r, "omega", &omega, e)) != DL_OK)
 		goto fail;
-	nd_l = (long)nd;
-	if (nd != (double)nd_l || nd_l < 1 || nd_l > DL_LTV_MAXDOF) {
+	/* range first: converting a double outside long's range is undefined */
+	if (!(nd >= 1 && nd <= DL_LTV_MAXDOF) || nd != floor(nd)) {
 		st = dl_err_set(e, DL_EDATA, "%s: ndof = %g: want an integer 1..%d", name, nd, DL_LTV_MAXDOF);
 		goto fail;
 	}
-	n = (int)nd_l;
+	n = (int)nd;
 	ne = DL_LTV_NENT(n);
 	if ((st = dl_ltv_init(L, n, omega, e)) != DL_OK) {
 		dl_err_prefix(e, "%s", name);
@@ -414,7 +421,7 @@ int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e)
 			goto fail;
 		for (long j = 0; j < nrows; j++) {
 			const double *row = v + (size_t)j * nc;
-			double tj = T * j / nrows;
+			double tj = T * ((double)j / nrows);  /* j/ns first: T * j may overflow for a huge T */
 			if (fabs(row[tc] - tj) > 1e-9 * T) {
 				st = dl_err_set(e, DL_EDATA, "%s:%ld: t = %.17g, want %.17g (%ld equispaced samples "
 				                "t_j = j T / ns over one period T = %.17g, endpoint excluded)",

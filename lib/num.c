@@ -62,18 +62,48 @@ static const char *skip_blank(const char *s)
 	return s;
 }
 
+size_t dl_num_scan(const char *s, int integer)
+{
+	size_t i = 0, d;
+	if (s[i] == '+' || s[i] == '-')
+		i++;
+	for (d = i; s[i] >= '0' && s[i] <= '9'; i++)
+		;
+	d = i - d;  /* digits before the point */
+	if (integer)
+		return d ? i : 0;
+	if (s[i] == '.') {
+		size_t f = ++i;
+		while (s[i] >= '0' && s[i] <= '9')
+			i++;
+		d += i - f;
+	}
+	if (d == 0)
+		return 0;
+	if (s[i] == 'e' || s[i] == 'E') {  /* an exponent only when digits follow */
+		size_t j = i + 1;
+		if (s[j] == '+' || s[j] == '-')
+			j++;
+		if (s[j] >= '0' && s[j] <= '9') {
+			while (s[j] >= '0' && s[j] <= '9')
+				j++;
+			i = j;
+		}
+	}
+	return i;
+}
+
 int dl_parse_double(const char *s, double *out)
 {
-	char *end;
+	size_t len;
 	double v;
 
 	s = skip_blank(s);
-	if (*s == '\0')
+	len = dl_num_scan(s, 0);
+	if (len == 0 || *skip_blank(s + len) != '\0')
 		return -1;
 	errno = 0;
-	v = strtod(s, &end);
-	if (end == s || *skip_blank(end) != '\0')
-		return -1;
+	v = strtod(s, NULL);  /* reads exactly the len bytes of the syntax */
 	/* ERANGE on underflow returns a usable tiny/zero value; only reject overflow. */
 	if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
 		return -1;
@@ -83,15 +113,16 @@ int dl_parse_double(const char *s, double *out)
 
 int dl_parse_long(const char *s, long *out)
 {
-	char *end;
+	size_t len;
 	long v;
 
 	s = skip_blank(s);
-	if (*s == '\0')
+	len = dl_num_scan(s, 1);
+	if (len == 0 || *skip_blank(s + len) != '\0')
 		return -1;
 	errno = 0;
-	v = strtol(s, &end, 10);
-	if (end == s || *skip_blank(end) != '\0' || errno == ERANGE)
+	v = strtol(s, NULL, 10);
+	if (errno == ERANGE)
 		return -1;
 	*out = v;
 	return 0;

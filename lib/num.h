@@ -10,8 +10,23 @@
 
 #include <stddef.h>
 
-/* Parse all of s as a finite double.  Leading/trailing blanks are allowed,
- * anything else (empty, "1.5x", "nan", "inf", overflow) returns -1. */
+/* The number syntax, one policy for data fields, header values, parameter
+ * files and options (docs/streams.md, "Numbers"): decimal only,
+ *     number  = [+-] (digits [. [digits]] | . digits) [(e|E) [+-] digits]
+ *     integer = [+-] digits
+ * C-library extras are refused alike for doubles and integers: hex
+ * ("0x1p3", "0x10"), "inf", "infinity", "nan", "nan(...)", and (for the
+ * integer form) fractions and exponents.  Overflow is refused; underflow
+ * reads as the nearest subnormal or zero, as strtod gives it.
+ *
+ * Length of the number (integer != 0: the integer) at the start of s under
+ * that syntax, 0 when s does not start with one.  What follows is not
+ * looked at: "1.5x" scans 3. */
+size_t dl_num_scan(const char *s, int integer);
+
+/* Parse all of s as a finite double in the syntax above.  Leading/trailing
+ * blanks are allowed, anything else (empty, "1.5x", "nan", "inf", "0x10",
+ * overflow) returns -1. */
 int dl_parse_double(const char *s, double *out);
 
 /* Parse all of s as a decimal long; -1 on anything else or overflow. */

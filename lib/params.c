@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "num.h"
+#include "text.h"
 
 int dl_params_init_tables(dl_params *p, const dl_param_table *t, int nt, dl_err *e)
 {
@@ -19,7 +20,7 @@ int dl_params_init_tables(dl_params *p, const dl_param_table *t, int nt, dl_err 
 	memset(p, 0, sizeof *p);
 	spec = malloc((n ? n : 1) * sizeof *spec);
 	p->val = malloc((n ? n : 1) * sizeof *p->val);
-	p->from = malloc((n ? n : 1) * sizeof *p->from);
+	p->from = calloc(n ? n : 1, sizeof *p->from);
 	if (!spec || !p->val || !p->from) {
 		free(spec);
 		dl_params_free(p);
@@ -36,8 +37,13 @@ int dl_params_init_tables(dl_params *p, const dl_param_table *t, int nt, dl_err 
 				}
 			spec[k] = t[i].spec[j];
 			p->val[k] = spec[k].def;
-			strcpy(p->from[k], "default");
 			k++;
+			p->n = k;  /* dl_params_free frees the from strings made so far */
+			if (!(p->from[k - 1] = strdup("default"))) {
+				free(spec);
+				dl_params_free(p);
+				return dl_err_set(e, DL_ENOMEM, "out of memory");
+			}
 		}
 	p->spec = spec;
 	p->n = n;
@@ -54,6 +60,8 @@ void dl_params_free(dl_params *p)
 {
 	free((void *)p->spec);
 	free(p->val);
+	for (int i = 0; p->from && i < p->n; i++)
+		free(p->from[i]);
 	free(p->from);
 	p->spec = NULL;
 	p->val = NULL;
@@ -88,7 +96,21 @@ static int range_error(const dl_param_spec *s, double v, const char *where, dl_e
 static int unknown(const dl_params *p, const char *key, const char *where, int code, dl_err *e)
 {
 	const char *h = p->hint ? p->hint(key) : NULL;
-	return dl_err_set(e, code, "%s: unknown parameter '%s'%s%s", where, key, h ? ": " : "", h ? h : "");
+	char q[80];
+	return dl_err_set(e, code, "%s: unknown parameter '%s'%s%s", where, dl_text_quotes(q, sizeof q, key),
+	                  h ? ": " : "", h ? h : "");
+}
+
+/* Value i and where it came from (kept whole, however long the path). */
+static int store(dl_params *p, int i, double v, const char *from, dl_err *e)
+{
+	char *f = strdup(from);
+	if (!f)
+		return dl_err_set(e, DL_ENOMEM, "out of memory");
+	free(p->from[i]);
+	p->from[i] = f;
+	p->val[i] = v;
+	return DL_OK;
 }
 
 int dl_params_set(dl_params *p, const char *key, double v, const char *from, dl_err *e)
@@ -98,74 +120,80 @@ int dl_params_set(dl_params *p, const char *key, double v, const char *from, dl_
 		return unknown(p, key, from, DL_EUSAGE, e);
 	if (!isfinite(v) || !in_range(&p->spec[i], v))
 		return range_error(&p->spec[i], v, from, e);
-	p->val[i] = v;
-	snprintf(p->from[i], sizeof p->from[i], "%s", from);
-	return DL_OK;
+	return store(p, i, v, from, e);
 }
 
 /* One "key = value" assignment found at where; code for unknown keys. */
 static int assign(dl_params *p, char *key, char *val, const char *where, int unknown_code, dl_err *e)
 {
 	double v;
+	char q[80];
 	int i = dl_params_index(p, key);
 	if (i < 0)
 		return unknown(p, key, where, unknown_code, e);
+	if (*val == '\0')
+		return dl_err_set(e, DL_EDATA, "%s: %s has no value (want '%s = number')", where, key, key);
 	if (dl_parse_double(val, &v) != 0)
-		return dl_err_set(e, DL_EDATA, "%s: %s: '%s' is not a finite number", where, key, val);
+		return dl_err_set(e, DL_EDATA, "%s: %s: '%s' is not a finite number", where, key,
+		                  dl_text_quotes(q, sizeof q, val));
 	if (!in_range(&p->spec[i], v))
 		return range_error(&p->spec[i], v, where, e);
-	p->val[i] = v;
-	snprintf(p->from[i], sizeof p->from[i], "%s", where);
-	return DL_OK;
+	return store(p, i, v, where, e);
 }
 
 
 int dl_params_load(dl_params *p, const char *path, dl_err *e)
 {
-	FILE *f = fopen(path, "r");
-	char *buf = NULL, where[96];
-	size_t cap = 0;
-	long line = 0;
-	int code = DL_OK;
-	unsigned char *seen;
+	dl_text t;
+	dl_err le = {0};
+	char *buf, *where = NULL, q[80];
+	size_t len;
+	int code, st = 0;
+	long *first;   /* line of each key's assignment in this file, 0: none yet */
 
-	if (!f)
-		return dl_err_set(e, DL_EDATA, "%s: cannot open parameter file: %s", path, strerror(errno));
-	seen = calloc(p->n, 1);
-	if (!seen) {
-		fclose(f);
-		return dl_err_set(e, DL_ENOMEM, "out of memory");
+	if ((code = dl_text_open(&t, path, "parameter file", e)) != DL_OK)
+		return code;
+	first = calloc(p->n ? p->n : 1, sizeof *first);
+	where = malloc(strlen(t.name) + 24);   /* "name:line", never cut */
+	if (!first || !where) {
+		code = dl_err_set(e, DL_ENOMEM, "out of memory");
+		goto out;
 	}
-	while (code == DL_OK && getline(&buf, &cap, f) >= 0) {
+	while (code == DL_OK && (st = dl_text_get(&t, &buf, &len, &le)) == 1) {
 		char *s, *hash, *eq, *key;
-		line++;
-		snprintf(where, sizeof where, "%s:%ld", path, line);
+		int i;
+		sprintf(where, "%s:%ld", t.name, t.line);
 		if ((hash = strchr(buf, '#')))
 			*hash = '\0';
 		s = dl_trim(buf);
 		if (*s == '\0')
 			continue;
 		if (!(eq = strchr(s, '='))) {
-			code = dl_err_set(e, DL_EDATA, "%s: expected 'key = value', got '%s'", where, s);
+			code = dl_err_set(e, DL_EDATA, "%s: expected 'key = value', got '%s'", where,
+			                  dl_text_quotes(q, sizeof q, s));
 			break;
 		}
 		*eq = '\0';
 		key = dl_trim(s);
-		int i = dl_params_index(p, key);
-		if (i >= 0 && seen[i]) {
-			code = dl_err_set(e, DL_EDATA, "%s: %s given twice in this file (first at line %s)", where, key,
-			                  strrchr(p->from[i], ':') + 1);
+		i = dl_params_index(p, key);
+		if (i >= 0 && first[i]) {
+			code = dl_err_set(e, DL_EDATA, "%s: %s given twice in this file (first at line %ld)", where, key,
+			                  first[i]);
 			break;
 		}
 		code = assign(p, key, dl_trim(eq + 1), where, DL_EDATA, e);
 		if (code == DL_OK)
-			seen[i] = 1;
+			first[i] = t.line;
 	}
-	if (code == DL_OK && ferror(f))
-		code = dl_err_set(e, DL_EIO, "%s: read error", path);
-	free(seen);
-	free(buf);
-	fclose(f);
+	if (code == DL_OK && st < 0) {
+		code = le.code;
+		if (e)
+			*e = le;
+	}
+out:
+	free(first);
+	free(where);
+	dl_text_close(&t);
 	return code;
 }
 
@@ -176,8 +204,9 @@ int dl_params_set_arg(dl_params *p, const char *kv, dl_err *e)
 	if (!s)
 		return dl_err_set(e, DL_ENOMEM, "out of memory");
 	if (!(eq = strchr(s, '='))) {
+		char q[80];
 		free(s);
-		return dl_err_set(e, DL_EUSAGE, "--set %s: expected key=value", kv);
+		return dl_err_set(e, DL_EUSAGE, "--set %s: expected key=value", dl_text_quotes(q, sizeof q, kv));
 	}
 	*eq = '\0';
 	code = assign(p, dl_trim(s), dl_trim(eq + 1), "--set", DL_EUSAGE, e);

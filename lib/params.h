@@ -4,8 +4,12 @@
  * units, angles in degrees only where the key says so (*_deg).  Several files
  * may stack (-p A -p B: B wins) and --set key=value overrides one value.
  * Errors name the file (or "--set"), the line and the key: an unknown key, a
- * key given twice in one file, a value that is not a finite number, a value
- * outside its physical range.
+ * key given twice in one file, an empty value, a value that is not a finite
+ * number (lib/num.h: decimal only), a value outside its physical range.
+ * Files are read as text lines by lib/text.h (NUL bytes, byte-order marks,
+ * UTF-16, over-long lines and directories refused by name; echoed bytes
+ * escaped); paths of any length are named whole in messages up to 512
+ * bytes, and kept whole in from[].
  *
  * A module that owns parameters describes them in a dl_param_spec table; the
  * values live in a plain double array indexed like the table.
@@ -40,7 +44,7 @@ typedef struct dl_params {
 	const dl_param_spec *spec;  /* every table's entries, in order (owned) */
 	int n;
 	double *val;        /* n values, defaults first */
-	char (*from)[96];   /* where each value came from: "default", "file:line", "--set" */
+	char **from;        /* where each value came from: "default", "file:line", "--set" (owned) */
 	/* For an unknown key: a hint to add to the message ("a key of drive
 	 * pid"), or NULL.  Set by the caller after init; may be NULL. */
 	const char *(*hint)(const char *key);

@@ -3,7 +3,9 @@
 #include "stream.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,21 +13,19 @@
 #include <unistd.h>
 
 #include "num.h"
+#include "text.h"
 
 struct dl_reader {
-	FILE *f;
-	int own;
-	char *name;
-	long line, rec_line;
-	char *buf;
-	size_t cap;
+	dl_text t;        /* the input, its name and line count */
+	const char *name; /* t.name: the path quoted for messages, or "stdin" */
+	char *buf;        /* the current line (inside t's buffer) */
+	long rec_line;
 	int ncols;
 	char *col[DL_MAX_COLS], *unit[DL_MAX_COLS];
 	int nmeta, capmeta;
 	char **mkey, **mval;
 	int pending;      /* a record line already read by open() */
 	int pend_blank;
-	int blank;
 	int eof;
 };
 
@@ -53,54 +53,63 @@ static int add_meta(dl_reader *r, const char *k, const char *v)
 	}
 	r->mkey[r->nmeta] = strdup(k);
 	r->mval[r->nmeta] = strdup(v);
-	if (!r->mkey[r->nmeta] || !r->mval[r->nmeta])
+	if (!r->mkey[r->nmeta] || !r->mval[r->nmeta]) {
+		free(r->mkey[r->nmeta]);
+		free(r->mval[r->nmeta]);
 		return -1;
+	}
 	r->nmeta++;
 	return 0;
 }
 
+static void free_columns(dl_reader *r)
+{
+	for (int i = 0; i < r->ncols; i++)
+		free(r->col[i]), free(r->unit[i]);
+	r->ncols = 0;
+}
+
+/* The names of a "# columns:" line.  r->ncols counts the names held at
+ * every step, so that a failure part-way leaves nothing dl_reader_free
+ * does not free. */
 static int parse_columns(dl_reader *r, char *s, dl_err *e)
 {
-	char *tok, *save = NULL;
-	int n = 0;
+	char *tok, *save = NULL, q[80];
+	free_columns(r);
 	for (tok = strtok_r(s, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
-		char *br = strchr(tok, '[');
+		char *br = strchr(tok, '['), *nm, *un;
+		int n = r->ncols;
 		if (n == DL_MAX_COLS)
-			return dl_err_set(e, DL_EDATA, "%s:%ld: more than %d columns", r->name, r->line, DL_MAX_COLS);
+			return dl_err_set(e, DL_EDATA, "%s:%ld: more than %d columns", r->name, r->t.line, DL_MAX_COLS);
 		if (br) {
 			char *cl = strchr(br, ']');
 			if (!cl || cl[1] != '\0')
-				return dl_err_set(e, DL_EDATA, "%s:%ld: bad column '%s' (want name[unit])", r->name, r->line, tok);
+				return dl_err_set(e, DL_EDATA, "%s:%ld: bad column '%s' (want name[unit])", r->name, r->t.line,
+				                  dl_text_quotes(q, sizeof q, tok));
 			*cl = '\0';
 			*br = '\0';
-			r->unit[n] = strdup(br + 1);
-		} else {
-			r->unit[n] = strdup("");
 		}
-		r->col[n] = strdup(tok);
-		if (!r->col[n] || !r->unit[n])
+		nm = strdup(tok);
+		un = strdup(br ? br + 1 : "");
+		if (!nm || !un) {
+			free(nm);
+			free(un);
 			return dl_err_set(e, DL_ENOMEM, "out of memory");
-		n++;
+		}
+		r->col[n] = nm;
+		r->unit[n] = un;
+		r->ncols = n + 1;
 	}
-	if (n == 0)
-		return dl_err_set(e, DL_EDATA, "%s:%ld: empty '# columns:' line", r->name, r->line);
-	r->ncols = n;
+	if (r->ncols == 0)
+		return dl_err_set(e, DL_EDATA, "%s:%ld: empty '# columns:' line", r->name, r->t.line);
 	return DL_OK;
 }
 
 /* Read one line into r->buf; 1 read, 0 EOF, -1 error. */
 static int get_line(dl_reader *r, dl_err *e)
 {
-	ssize_t n = getline(&r->buf, &r->cap, r->f);
-	if (n < 0) {
-		if (ferror(r->f))
-			return dl_err_set(e, DL_EIO, "%s: read error: %s", r->name, strerror(errno)), -1;
-		return 0;
-	}
-	if ((size_t)n != strlen(r->buf))
-		return dl_err_set(e, DL_EDATA, "%s:%ld: NUL byte in a text stream", r->name, r->line + 1), -1;
-	r->line++;
-	return 1;
+	size_t n;
+	return dl_text_get(&r->t, &r->buf, &n, e);
 }
 
 static int is_blank(const char *s)
@@ -111,6 +120,37 @@ static int is_blank(const char *s)
 	return 1;
 }
 
+/* A "# FAILED: why" line (s: the text after '#', trimmed): the tool that
+ * wrote the stream failed (dl_writer_finish), so what came before is cut
+ * short.  DL_EDATA naming that failure; 0 for any other comment. */
+static int upstream_failed(const dl_reader *r, char *s, dl_err *e)
+{
+	const char *tool = dl_reader_meta(r, "tool");
+	char qt[64], qm[700];
+	if (strncmp(s, "FAILED:", 7) != 0)
+		return 0;
+	return dl_err_set(e, DL_EDATA, "%s:%ld: the input was cut short by a failure upstream (%s): %s", r->name,
+	                  r->t.line, tool ? dl_text_quotes(qt, sizeof qt, tool) : "its producer",
+	                  dl_text_quotes(qm, sizeof qm, dl_trim(s + 7)));
+}
+
+/* A header line "key = value" (s: after '#', trimmed; "key =" has an empty
+ * value).  Other comments are ignored.  0, or -1 out of memory. */
+static int header_line(dl_reader *r, char *s)
+{
+	char *eq = strstr(s, " = "), *key;
+	size_t n = strlen(s);
+	if (!eq && n >= 2 && strcmp(s + n - 2, " =") == 0)
+		eq = s + n - 2;
+	if (!eq)
+		return 0;
+	eq[0] = eq[1] = '\0';
+	key = dl_trim(s);
+	if (*key == '\0' || strpbrk(key, " \t"))
+		return 0;
+	return add_meta(r, key, eq[2] ? dl_trim(eq + 3) : "");
+}
+
 dl_reader *dl_reader_open(const char *path, dl_err *e)
 {
 	dl_reader *r = calloc(1, sizeof *r);
@@ -118,20 +158,11 @@ dl_reader *dl_reader_open(const char *path, dl_err *e)
 
 	if (!r)
 		return dl_err_set(e, DL_ENOMEM, "out of memory"), NULL;
-	if (!path || strcmp(path, "-") == 0) {
-		r->f = stdin;
-		r->name = strdup("stdin");
-	} else {
-		r->f = fopen(path, "r");
-		r->own = 1;
-		r->name = strdup(path);
-		if (!r->f) {
-			dl_err_set(e, DL_EDATA, "%s: cannot open: %s", path, strerror(errno));
-			r->own = 0;
-			dl_reader_free(r);
-			return NULL;
-		}
+	if (dl_text_open(&r->t, path, "", e) != DL_OK) {
+		free(r);
+		return NULL;
 	}
+	r->name = r->t.name;
 	while ((st = get_line(r, e)) == 1) {
 		char *s = dl_trim(r->buf);
 		if (*s == '\0') {
@@ -141,26 +172,20 @@ dl_reader *dl_reader_open(const char *path, dl_err *e)
 		if (*s != '#') {
 			r->pending = 1;
 			r->pend_blank = blank;
-			r->rec_line = r->line;
+			r->rec_line = r->t.line;
 			break;
 		}
 		s = dl_trim(s + 1);
+		if (upstream_failed(r, s, e))
+			goto fail;
 		if (strncmp(s, "columns:", 8) == 0) {
-			if (r->ncols)
-				for (int i = 0; i < r->ncols; i++)
-					free(r->col[i]), free(r->unit[i]);
-			r->ncols = 0;
 			if (parse_columns(r, dl_trim(s + 8), e) != DL_OK)
 				goto fail;
 			continue;
 		}
-		char *eq = strstr(s, " = ");
-		if (eq) {
-			*eq = '\0';
-			if (strchr(dl_trim(s), ' ') == NULL && add_meta(r, dl_trim(s), dl_trim(eq + 3)) != 0) {
-				dl_err_set(e, DL_ENOMEM, "out of memory");
-				goto fail;
-			}
+		if (header_line(r, s) != 0) {
+			dl_err_set(e, DL_ENOMEM, "out of memory");
+			goto fail;
 		}
 	}
 	if (st < 0)
@@ -169,26 +194,28 @@ dl_reader *dl_reader_open(const char *path, dl_err *e)
 		r->eof = 1;
 	if (r->pending && r->ncols == 0) {
 		/* No "# columns:" line: count the fields of the first record. */
-		char *save = NULL, *tmp = strdup(r->buf), *tok;
 		int n = 0;
-		if (!tmp) {
-			dl_err_set(e, DL_ENOMEM, "out of memory");
-			goto fail;
+		for (const char *p = r->buf; *p;) {
+			p += strspn(p, " \t\r");
+			if (*p) {
+				n++;
+				p += strcspn(p, " \t\r");
+			}
 		}
-		for (tok = strtok_r(tmp, " \t\r\n", &save); tok; tok = strtok_r(NULL, " \t\r\n", &save))
-			n++;
-		free(tmp);
 		if (n > DL_MAX_COLS) {
-			dl_err_set(e, DL_EDATA, "%s:%ld: more than %d columns", r->name, r->line, DL_MAX_COLS);
+			dl_err_set(e, DL_EDATA, "%s:%ld: more than %d columns", r->name, r->t.line, DL_MAX_COLS);
 			goto fail;
 		}
 		for (int i = 0; i < n; i++) {
 			char nm[16];
 			snprintf(nm, sizeof nm, "%d", i + 1);
-			r->col[i] = strdup(nm);
-			r->unit[i] = strdup("");
+			if (!(r->col[i] = strdup(nm)) || !(r->unit[i] = strdup(""))) {
+				free(r->col[i]);
+				dl_err_set(e, DL_ENOMEM, "out of memory");
+				goto fail;
+			}
+			r->ncols = i + 1;
 		}
-		r->ncols = n;
 	}
 	return r;
 fail:
@@ -200,60 +227,56 @@ void dl_reader_free(dl_reader *r)
 {
 	if (!r)
 		return;
-	if (r->own && r->f)
-		fclose(r->f);
-	for (int i = 0; i < r->ncols; i++)
-		free(r->col[i]), free(r->unit[i]);
+	free_columns(r);
 	for (int i = 0; i < r->nmeta; i++)
 		free(r->mkey[i]), free(r->mval[i]);
 	free(r->mkey);
 	free(r->mval);
-	free(r->buf);
-	free(r->name);
+	dl_text_close(&r->t);
 	free(r);
 }
 
+static int is_sep(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\0'; }
+
+/* The fields of r->buf into row (the number syntax of lib/num.h). */
 static int parse_record(dl_reader *r, double *row, dl_err *e)
 {
-	char *p = r->buf;
+	char *p = r->buf, q[160];
 	int n = 0;
 
 	for (;;) {
-		char *end;
+		size_t len;
 		while (*p == ' ' || *p == '\t')
 			p++;
-		if (*p == '\0' || *p == '\n' || *p == '\r')
+		if (*p == '\0' || *p == '\r')
 			break;
 		if (n == r->ncols) {
 			int extra = n;
-			while (*p && *p != '\n') {  /* count the rest for the message */
-				while (*p && *p != ' ' && *p != '\t' && *p != '\n')
-					p++;
+			while (*p) {  /* count the rest for the message */
+				p += strcspn(p, " \t\r");
 				extra++;
-				while (*p == ' ' || *p == '\t' || *p == '\r')
-					p++;
+				p += strspn(p, " \t\r");
 			}
 			return dl_err_set(e, DL_EDATA, "%s:%ld: %d fields, the header has %d columns",
-			                  r->name, r->line, extra, r->ncols);
+			                  r->name, r->t.line, extra, r->ncols);
 		}
-		errno = 0;
-		row[n] = strtod(p, &end);
-		if (end == p || (*end && *end != ' ' && *end != '\t' && *end != '\n' && *end != '\r')) {
-			char tok[40];
-			size_t len = strcspn(p, " \t\r\n");
-			snprintf(tok, sizeof tok, "%.*s", (int)(len < 32 ? len : 32), p);
+		len = dl_num_scan(p, 0);
+		if (len == 0 || !is_sep(p[len]))
 			return dl_err_set(e, DL_EDATA, "%s:%ld: field %d (%s): '%s' is not a number",
-			                  r->name, r->line, n + 1, r->col[n], tok);
-		}
+			                  r->name, r->t.line, n + 1, dl_text_quotes(q + 80, 80, r->col[n]),
+			                  dl_text_quote(q, 80, p, strcspn(p, " \t\r")));
+		errno = 0;
+		row[n] = strtod(p, NULL);  /* the policy's syntax is strtod's: it reads exactly len bytes */
 		if (!isfinite(row[n]) || (errno == ERANGE && fabs(row[n]) > 1.0))
-			return dl_err_set(e, DL_EDATA, "%s:%ld: field %d (%s): '%.*s' is not finite",
-			                  r->name, r->line, n + 1, r->col[n], (int)(end - p < 32 ? end - p : 32), p);
+			return dl_err_set(e, DL_EDATA, "%s:%ld: field %d (%s): '%s' is not finite",
+			                  r->name, r->t.line, n + 1, dl_text_quotes(q + 80, 80, r->col[n]),
+			                  dl_text_quote(q, 80, p, len));
 		n++;
-		p = end;
+		p += len;
 	}
 	if (n != r->ncols)
 		return dl_err_set(e, DL_EDATA, "%s:%ld: %d fields, the header has %d columns",
-		                  r->name, r->line, n, r->ncols);
+		                  r->name, r->t.line, n, r->ncols);
 	return DL_OK;
 }
 
@@ -265,7 +288,7 @@ int dl_reader_next(dl_reader *r, double *row, int *blank, dl_err *e)
 		r->pending = 0;
 		if (blank)
 			*blank = r->pend_blank;
-		r->rec_line = r->line;
+		r->rec_line = r->t.line;
 		return parse_record(r, row, e) == DL_OK ? 1 : -1;
 	}
 	if (r->eof)
@@ -278,11 +301,14 @@ int dl_reader_next(dl_reader *r, double *row, int *blank, dl_err *e)
 			nb++;
 			continue;
 		}
-		if (*s == '#')
+		if (*s == '#') {
+			if (upstream_failed(r, dl_trim(s + 1), e))
+				return -1;
 			continue;
+		}
 		if (blank)
 			*blank = nb;
-		r->rec_line = r->line;
+		r->rec_line = r->t.line;
 		return parse_record(r, row, e) == DL_OK ? 1 : -1;
 	}
 	if (st < 0)
@@ -306,7 +332,7 @@ void dl_reader_meta_at(const dl_reader *r, int i, const char **key, const char *
 
 int dl_reader_find_col(const dl_reader *r, const char *name, dl_err *e)
 {
-	char list[600];
+	char list[600], q[80];
 	size_t len = 0;
 
 	for (int i = 0; i < r->ncols; i++)
@@ -314,8 +340,8 @@ int dl_reader_find_col(const dl_reader *r, const char *name, dl_err *e)
 			return i;
 	list[0] = '\0';
 	for (int i = 0; i < r->ncols && len + 40 < sizeof list; i++)
-		len += snprintf(list + len, sizeof list - len, "%s%s", i ? " " : "", r->col[i]);
-	dl_err_set(e, DL_EDATA, "%s: no column '%s' (columns: %s)", r->name, name,
+		len += snprintf(list + len, sizeof list - len, "%s%s", i ? " " : "", dl_text_quotes(q, 36, r->col[i]));
+	dl_err_set(e, DL_EDATA, "%s: no column '%s' (columns: %s)", r->name, dl_text_quotes(q, sizeof q, name),
 	           r->ncols ? list : "none");
 	return -1;
 }
@@ -331,10 +357,15 @@ const char *dl_reader_meta(const dl_reader *r, const char *key)
 int dl_reader_meta_double(const dl_reader *r, const char *key, double *v, dl_err *e)
 {
 	const char *s = dl_reader_meta(r, key);
+	char q[80];
 	if (!s)
 		return dl_err_set(e, DL_EDATA, "%s: header has no '# %s = ...' line", r->name, key);
+	if (*s == '\0')
+		return dl_err_set(e, DL_EDATA, "%s: header value %s is empty ('# %s =' with nothing after it)", r->name,
+		                  key, key);
 	if (dl_parse_double(s, v) != 0)
-		return dl_err_set(e, DL_EDATA, "%s: header value %s = '%s' is not a finite number", r->name, key, s);
+		return dl_err_set(e, DL_EDATA, "%s: header value %s = '%s' is not a finite number", r->name, key,
+		                  dl_text_quotes(q, sizeof q, s));
 	return DL_OK;
 }
 
@@ -388,13 +419,135 @@ void dl_table_free(dl_table *t)
 
 struct dl_writer {
 	FILE *f;
-	char *path, *tmp;  /* tmp != NULL: writing to tmp, rename to path */
+	char *path;        /* as given (messages) */
+	char *tmp;         /* != NULL: writing to tmp, renamed onto target */
+	char *target;      /* path with its symbolic links followed */
 	int digits;
 };
+
+/* ---- -o temporaries and the signals that would leave them behind ----
+ * While a temporary exists its name is in live_tmp; SIGINT, SIGTERM and
+ * SIGHUP (when not ignored or handled by the program) unlink every live
+ * temporary and then die of the same signal with its default action, so
+ * the shell sees the conventional status 128 + signal.  The handler calls
+ * only unlink() and raise(), both async-signal-safe; the table changes
+ * with those signals blocked, so the handler never sees a half-made entry
+ * or a freed name. */
+#define LIVE_TMP_MAX 16
+static char *volatile live_tmp[LIVE_TMP_MAX];
+static const int tmp_signals[] = { SIGINT, SIGTERM, SIGHUP };
+static int tmp_handlers;
+
+static void tmp_on_signal(int sig)
+{
+	int saved = errno;
+	for (int i = 0; i < LIVE_TMP_MAX; i++)
+		if (live_tmp[i])
+			unlink(live_tmp[i]);
+	/* SA_RESETHAND restored the default action; the signal is blocked
+	 * until we return, and then kills the process */
+	raise(sig);
+	errno = saved;
+}
+
+static void tmp_block(sigset_t *old)
+{
+	sigset_t set;
+	sigemptyset(&set);
+	for (size_t i = 0; i < sizeof tmp_signals / sizeof *tmp_signals; i++)
+		sigaddset(&set, tmp_signals[i]);
+	sigprocmask(SIG_BLOCK, &set, old);
+}
+
+/* Add (name != NULL) or remove a live temporary; signals blocked. */
+static void tmp_track(char *name, const char *gone)
+{
+	for (int i = 0; i < LIVE_TMP_MAX; i++)
+		if (name ? live_tmp[i] == NULL : live_tmp[i] == gone) {
+			live_tmp[i] = name;
+			break;
+		}
+	if (name && !tmp_handlers) {
+		struct sigaction sa, old;
+		memset(&sa, 0, sizeof sa);
+		sa.sa_handler = tmp_on_signal;
+		sa.sa_flags = SA_RESETHAND;
+		sigemptyset(&sa.sa_mask);
+		for (size_t i = 0; i < sizeof tmp_signals / sizeof *tmp_signals; i++)
+			sigaddset(&sa.sa_mask, tmp_signals[i]);
+		for (size_t i = 0; i < sizeof tmp_signals / sizeof *tmp_signals; i++)
+			if (sigaction(tmp_signals[i], NULL, &old) == 0 && old.sa_handler == SIG_DFL &&
+			    !(old.sa_flags & SA_SIGINFO))
+				sigaction(tmp_signals[i], &sa, NULL);
+		tmp_handlers = 1;
+	}
+}
+
+/* path with its symbolic links followed (a dangling link gives the file it
+ * names, to be created); NULL with errno on failure (ELOOP, ENOMEM). */
+static char *follow_links(const char *path)
+{
+	char *p = strdup(path), link[4096];
+	for (int hops = 0; p; hops++) {
+		struct stat st;
+		ssize_t n;
+		char *q, *slash;
+		if (lstat(p, &st) != 0 || !S_ISLNK(st.st_mode))
+			return p;
+		if (hops == 40 || (n = readlink(p, link, sizeof link - 1)) < 0) {
+			if (hops == 40)
+				errno = ELOOP;
+			free(p);
+			return NULL;
+		}
+		link[n] = '\0';
+		slash = strrchr(p, '/');
+		if (link[0] == '/' || !slash)
+			q = strdup(link);
+		else if (asprintf(&q, "%.*s%s", (int)(slash + 1 - p), p, link) < 0)
+			q = NULL;
+		free(p);
+		p = q;
+	}
+	return NULL;
+}
+
+/* Rename the temporary onto the target (keep, and code DL_OK so far) or
+ * remove it; then free w.  Returns code, or the rename's failure. */
+static int writer_free(dl_writer *w, int keep, int code, dl_err *e)
+{
+	if (w->tmp) {
+		sigset_t old;
+		tmp_block(&old);
+		if (keep && code == DL_OK && rename(w->tmp, w->target) != 0)
+			code = dl_err_set(e, DL_EIO, "%s: cannot rename into place: %s", w->path, strerror(errno));
+		if (!keep || code != DL_OK)
+			unlink(w->tmp);
+		tmp_track(NULL, w->tmp);
+		sigprocmask(SIG_SETMASK, &old, NULL);
+	}
+	free(w->tmp);
+	free(w->target);
+	free(w->path);
+	free(w);
+	return code;
+}
+
+static dl_writer *open_fail(dl_writer *w, int fd, int code, dl_err *e, const char *fmt, const char *why)
+{
+	dl_err_set(e, code, fmt, w->path, why);
+	if (fd >= 0)
+		close(fd);
+	writer_free(w, 0, code, e);
+	return NULL;
+}
 
 dl_writer *dl_writer_open(const char *path, int digits, dl_err *e)
 {
 	dl_writer *w = calloc(1, sizeof *w);
+	struct stat st;
+	sigset_t old;
+	int fd, exists;
 	if (!w)
 		return dl_err_set(e, DL_ENOMEM, "out of memory"), NULL;
 	w->digits = digits > 0 ? digits : 17;
@@ -402,27 +555,56 @@ dl_writer *dl_writer_open(const char *path, int digits, dl_err *e)
 		w->f = stdout;
 		return w;
 	}
-	w->path = strdup(path);
-	if (asprintf(&w->tmp, "%s.tmpXXXXXX", path) < 0 || !w->path) {
-		free(w->path);
+	if (!(w->path = strdup(path))) {
 		free(w);
 		return dl_err_set(e, DL_ENOMEM, "out of memory"), NULL;
 	}
-	int fd = mkstemp(w->tmp);
-	mode_t mask = umask(0);
-	umask(mask);
-	/* mkstemp makes the file 0600: give it the mode a plain fopen would */
-	if (fd < 0 || fchmod(fd, 0666 & ~mask) != 0 || !(w->f = fdopen(fd, "w"))) {
-		dl_err_set(e, DL_EIO, "%s: cannot create: %s", path, strerror(errno));
-		if (fd >= 0) {
-			close(fd);
-			unlink(w->tmp);
-		}
-		free(w->tmp);
-		free(w->path);
-		free(w);
-		return NULL;
+	if (path[0] == '\0' || path[strlen(path) - 1] == '/' || (stat(path, &st) == 0 && S_ISDIR(st.st_mode)))
+		return open_fail(w, -1, DL_EIO, e, "%s: %s",
+		                 path[0] ? "names a directory: give -o a file name" : "empty file name");
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+		/* a device, FIFO or socket: written in place, as sort -o does;
+		 * replacing it by rename would turn /dev/null into a plain file */
+		if ((fd = open(path, O_WRONLY | O_NOCTTY)) < 0 || !(w->f = fdopen(fd, "w")))
+			return open_fail(w, fd, DL_EIO, e, "%s: cannot open for writing: %s", strerror(errno));
+		return w;
 	}
+	/* a regular file or none: a temporary beside the file the path names
+	 * (through its symbolic links, which stay), renamed onto it at the end */
+	if (!(w->target = follow_links(path)))
+		return open_fail(w, -1, DL_EIO, e, "%s: cannot follow the symbolic link: %s", strerror(errno));
+	exists = stat(w->target, &st) == 0;
+	if (asprintf(&w->tmp, "%s.tmpXXXXXX", w->target) < 0) {
+		w->tmp = NULL;
+		return open_fail(w, -1, DL_ENOMEM, e, "%s: %s", "out of memory");
+	}
+	tmp_block(&old);
+	if ((fd = mkstemp(w->tmp)) >= 0)
+		tmp_track(w->tmp, NULL);
+	sigprocmask(SIG_SETMASK, &old, NULL);
+	if (fd < 0) {
+		int err = errno;
+		free(w->tmp);
+		w->tmp = NULL;
+		return open_fail(w, -1, DL_EIO, e, "%s: cannot create: %s", strerror(err));
+	}
+	if (exists) {
+		/* keep the file's owner (best effort: only root may give it away)
+		 * and mode; fchown first, as it may clear set-id bits */
+		if (fchown(fd, st.st_uid, st.st_gid) != 0) {
+			/* not ours to change: the new file is the caller's */
+		}
+		if (fchmod(fd, st.st_mode & 07777) != 0)
+			return open_fail(w, fd, DL_EIO, e, "%s: cannot set the mode: %s", strerror(errno));
+	} else {
+		/* mkstemp makes the file 0600: give it the mode a plain fopen would */
+		mode_t mask = umask(0);
+		umask(mask);
+		if (fchmod(fd, 0666 & ~mask) != 0)
+			return open_fail(w, fd, DL_EIO, e, "%s: cannot set the mode: %s", strerror(errno));
+	}
+	if (!(w->f = fdopen(fd, "w")))
+		return open_fail(w, fd, DL_EIO, e, "%s: cannot create: %s", strerror(errno));
 	return w;
 }
 
@@ -504,18 +686,7 @@ int dl_writer_close(dl_writer *w, int ok, dl_err *e)
 		code = dl_err_set(e, DL_EIO, "%s: write error: %s", name, strerror(errno));
 	if (fclose(w->f) != 0 && ok && code == DL_OK)
 		code = dl_err_set(e, DL_EIO, "%s: write error: %s", name, strerror(errno));
-	if (w->tmp) {
-		if (ok && code == DL_OK) {
-			if (rename(w->tmp, w->path) != 0)
-				code = dl_err_set(e, DL_EIO, "%s: cannot rename into place: %s", name, strerror(errno));
-		}
-		if (!ok || code != DL_OK)
-			unlink(w->tmp);
-	}
-	free(w->tmp);
-	free(w->path);
-	free(w);
-	return code;
+	return writer_free(w, ok, code, e);
 }
 
 int dl_writer_finish(dl_writer *w, int code, dl_err *e)

@@ -10,13 +10,26 @@
  *                                     two blank lines end a data set
  *
  * The reader keeps every "# key = value" line met before the first record
- * (the header), and the "# columns:" line.  Comment lines among the records
- * are skipped.  A record with a field that is not a finite number, or with a
- * field count other than the header's, is an error naming file and line.
+ * (the header; "# key =" is an empty value, not a missing one), and the
+ * "# columns:" line.  Comment lines among the records are skipped, except
+ * "# FAILED: why", the marker a failed producer ends its stream with: the
+ * reader stops there with DL_EDATA naming the upstream tool and its
+ * message.  A record with a field that is not a finite number in the
+ * syntax of lib/num.h, or with a field count other than the header's, is
+ * an error naming file and line.  Lines come through lib/text.h: capped at
+ * DL_LINE_MAX bytes, NUL, byte-order marks and UTF-16 refused by name,
+ * echoed bytes escaped.
  *
  * The writer sends to stdout, or to a file given with -o: then it writes to a
  * temporary file beside it and renames it into place only when the tool
  * closes it with success, so a failed run never leaves a partial file.
+ * The file is the one the path names through its symbolic links (the links
+ * stay); an existing file keeps its mode (and owner, where allowed).  A
+ * path naming a device, FIFO or socket is opened and written in place, as
+ * sort -o does (so /dev/null stays a device); a directory is refused when
+ * opened, before any work.  While a temporary exists, SIGINT, SIGTERM and
+ * SIGHUP (unless the program ignores or handles them) remove it and then
+ * end the process with the signal's default action (status 128 + n).
  */
 #ifndef DL_STREAM_H
 #define DL_STREAM_H
