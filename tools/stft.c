@@ -175,12 +175,13 @@ static void header(hdr *h, dl_blocks *blk, const options *o, const dl_stft *s, c
 		const char *k = dl_stft_meta(s, sig->n, i, b, sizeof b);
 		meta(h, k, "%s", b);
 	}
+	/* upstream provenance whole, however long a value: "# in.key = value\n" */
 	for (int i = 0; i < dl_reader_nmeta(r); i++) {
 		const char *k, *v;
 		dl_reader_meta_at(r, i, &k, &v);
-		snprintf(b, sizeof b, "in.%s", k);
-		meta(h, b, "%s", v);
+		h->bytes += (long)strlen(k) + (long)strlen(v) + 9;
 	}
+	dl_writer_meta_from(h->w, r, "in.");
 	dl_stft_columns(s, dl_reader_unit(r, ix), cols, sizeof cols, ref, sizeof ref);
 	if (*ref)
 		meta(h, "db_reference", "%s", ref);

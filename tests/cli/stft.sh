@@ -44,7 +44,7 @@ t_run "missing column: exit 1" 1 "no column 'nope' (columns: t x)" "$S" -c nope 
 printf '# columns: t[s] x\n0 1\n0.001 abc\n' >"$T_TMP/bad"
 t_run "text in a number: exit 1, file:line" 1 "bad:3: field 2 (x): 'abc' is not a number" "$S" "$T_TMP/bad"
 printf '# columns: t[s] x\n0 1\n0.001 nan\n' >"$T_TMP/bad"
-t_run "NaN: exit 1" 1 "bad:3: field 2 (x): 'nan' is not finite" "$S" "$T_TMP/bad"
+t_run "NaN: exit 1" 1 "bad:3: field 2 (x): 'nan' is not a number" "$S" "$T_TMP/bad"
 awk 'BEGIN { print "# columns: t[s] x"; for (i = 0; i < 3000; i++) print (i < 1500 ? i : i + 1) / 1000, i % 7 }' >"$T_TMP/gap"
 t_run "non-uniform time (a dropped sample): exit 1 with its line" 1 "gap:1502: time 1.5009999999999999 is off the uniform grid" "$S" "$T_TMP/gap"
 printf '# columns: t[s] x\n0 1\n0 2\n' >"$T_TMP/bad"
