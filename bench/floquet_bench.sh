@@ -18,10 +18,10 @@ calc() { awk "BEGIN { printf \"%.10g\", $1 }"; }   # arithmetic on %g numbers (b
 "$BIN/linearize" --model mathieu --set a=4.5 --set q=1 --set c=0.1 | "$BIN/fourier-approx" -n 1 >"$tmp/f.ltv"
 reps=20
 t0=$(date +%s.%N)
-i=0; while [ $i -lt $reps ]; do "$BIN/floquet" "$tmp/f.ltv" >"$tmp/fl"; i=$((i + 1)); done
+i=0; while [ $i -lt $reps ]; do "$BIN/floquet" --timings "$tmp/f.ltv" >"$tmp/fl" 2>"$tmp/fl.t"; i=$((i + 1)); done
 t1=$(date +%s.%N)
 ours=$(calc "($t1 - $t0) / $reps")
-integ=$(sed -n 's/^# time: integration \([^ ]*\) s.*/\1/p' "$tmp/fl")
+integ=$(sed -n 's/^floquet: time: integration \([^ ]*\) s.*/\1/p' "$tmp/fl.t")
 /usr/bin/python3 "$top/bench/floquet_peer.py" 5 >"$tmp/peer"
 peer=$(sed -n 's/^peer_monodromy_s //p' "$tmp/peer")
 printf 'floquet (process, per run)   %.4g s   in-library integration %s s   peer %s s   ratio (process) %.1f   ratio (library) %.1f\n' \
@@ -40,11 +40,11 @@ library mathieu "$tmp/f.ltv" "$peer" "$(sed -n 's/^peer_monodromy_best_s //p' "$
 echo "H pencil build_s dggev_s tool_s peer_s ratio_dggev"
 for H in 4 16 64; do
 	t0=$(date +%s.%N)
-	"$BIN/harmonic-balance" -H $H "$tmp/f.ltv" >"$tmp/hb"
+	"$BIN/harmonic-balance" --timings -H $H "$tmp/f.ltv" >"$tmp/hb" 2>"$tmp/hb.t"
 	t1=$(date +%s.%N)
 	np=$(sed -n 's/^# pencil_size = //p' "$tmp/hb")
-	b=$(sed -n 's/^# time: build \([^ ]*\) s, dggev \([^ ]*\) s/\1/p' "$tmp/hb")
-	g=$(sed -n 's/^# time: build \([^ ]*\) s, dggev \([^ ]*\) s/\2/p' "$tmp/hb")
+	b=$(sed -n 's/^harmonic-balance: time: build \([^ ]*\) s, dggev \([^ ]*\) s/\1/p' "$tmp/hb.t")
+	g=$(sed -n 's/^harmonic-balance: time: build \([^ ]*\) s, dggev \([^ ]*\) s/\2/p' "$tmp/hb.t")
 	p=$(sed -n "s/^peer_pencil_H${H}_s //p" "$tmp/peer")
 	printf '%d %d %s %s %.4g %s %.1f\n' $H "$np" "$b" "$g" "$(calc "$t1 - $t0")" "$p" "$(calc "$p / $g")"
 done
@@ -84,8 +84,8 @@ awk -v wall="$(calc "$t1 - $t0")" '{ gsub(/,/, ""); a += $4; b += $(NF - 1) }
 	      wall, a, 100 * a / wall, b, 100 * b / wall }' "$tmp/times"
 
 # floquet on this system, in-library, against the peer's monodromy
-"$BIN/floquet" "$tmp/d.ltv" >"$tmp/dfl"
-integ=$(sed -n 's/^# time: integration \([^ ]*\) s.*/\1/p' "$tmp/dfl")
+"$BIN/floquet" --timings "$tmp/d.ltv" >"$tmp/dfl" 2>"$tmp/dfl.t"
+integ=$(sed -n 's/^floquet: time: integration \([^ ]*\) s.*/\1/p' "$tmp/dfl.t")
 t0=$(date +%s.%N); i=0; while [ $i -lt $reps ]; do "$BIN/floquet" "$tmp/d.ltv" >/dev/null; i=$((i + 1)); done; t1=$(date +%s.%N)
 ours=$(calc "($t1 - $t0) / $reps")
 /usr/bin/python3 "$top/bench/floquet_peer.py" 5 "$tmp/d.ltv" 2 4 8 16 >"$tmp/dpeer"
@@ -97,10 +97,10 @@ library driveline "$tmp/d.ltv" "$peer" "$(sed -n 's/^peer_drive_monodromy_best_s
 # the 200-point curve in one process (natfreq, Fourier order 16), each scheme
 for s in gauss cvode; do
 	t0=$(date +%s.%N)
-	"$BIN/natfreq" -p "$par" --sweep delta0 --from 0 --to 45 --points 200 --omega 300 --scheme $s -o "$tmp/nf-$s"
+	"$BIN/natfreq" -p "$par" --sweep delta0 --from 0 --to 45 --points 200 --omega 300 --scheme $s --progress -o "$tmp/nf-$s" 2>"$tmp/nf-$s.t"
 	t1=$(date +%s.%N)
 	printf 'natfreq curve %-5s 200 points  wall %.3g s  %s\n' $s "$(calc "$t1 - $t0")" \
-		"$(sed -n 's/^# time per point: //p' "$tmp/nf-$s")"
+		"$(sed -n 's/^natfreq: time per point: //p' "$tmp/nf-$s.t")"
 done
 paste "$tmp/nf-gauss" "$tmp/nf-cvode" | awk '!/^#/ && NF { d = $5 - $12; d = d < 0 ? -d : d; if (d > m) m = d }
 	END { printf "natfreq curve gauss against cvode: max |df| %.3g Hz\n", m }'

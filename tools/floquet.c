@@ -50,7 +50,7 @@
 typedef struct {
 	dl_floquet_opts fo;
 	double fixed[MAX_FIXED];
-	int nfixed, digits;
+	int nfixed, digits, timings;
 	const char *in, *out;
 } options;
 
@@ -68,6 +68,7 @@ static void usage(FILE *f)
 	        "  --fixed MU              a multiplier theory fixes: report its drift (repeatable;\n"
 	        "                          the input's fixed_multipliers header adds to these)\n"
 	        "  --digits N              significant digits (default 17: round trip)\n"
+	        "  --timings               integration and eigen times on stderr\n"
 	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
 	        "  -h, --help              this text\n"
 	        "  --version               version\n\n"
@@ -75,7 +76,7 @@ static void usage(FILE *f)
 	        "Example: linearize --model mathieu --set a=1 --set q=0.5 | fourier-approx -n 4 | floquet\n");
 }
 
-enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS, O_SCHEME };
+enum { O_METHOD = 256, O_RTOL, O_ATOL, O_MAXSTEPS, O_MODES, O_FIXED, O_DIGITS, O_SCHEME, O_TIMINGS };
 
 static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
@@ -118,6 +119,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 		o->fixed[o->nfixed++] = d;
 		return 1;
 	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
+	case O_TIMINGS: o->timings = 1; return 1;
 	case 'o': o->out = arg; return 1;
 	case DL_OPT_END: return 1;
 	}
@@ -126,7 +128,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 
 static const struct option longopts[] = {
 	{"scheme", 1, 0, O_SCHEME}, {"method", 1, 0, O_METHOD}, {"rtol", 1, 0, O_RTOL}, {"atol", 1, 0, O_ATOL}, {"max-steps", 1, 0, O_MAXSTEPS},
-	{"mode-samples", 1, 0, O_MODES}, {"fixed", 1, 0, O_FIXED}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
+	{"mode-samples", 1, 0, O_MODES}, {"fixed", 1, 0, O_FIXED}, {"digits", 1, 0, O_DIGITS}, {"timings", 0, 0, O_TIMINGS}, {"output", 1, 0, 'o'},
 	DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 
 int main(int argc, char **argv)
@@ -198,7 +200,8 @@ int main(int argc, char **argv)
 	dl_writer_meta_double(w, "stability_margin", 1 - F.max_abs_mu);
 	dl_writer_meta_double(w, "marginal_tolerance", tolmu);
 	dl_writer_meta(w, "stable", "%s", F.max_abs_mu > 1 + tolmu ? "no" : F.max_abs_mu >= 1 - tolmu ? "marginal" : "yes");
-	dl_writer_comment(w, "time: integration %.3g s, eigen and modes %.3g s", F.secs_integ, F.secs_eig);
+	if (o.timings)  /* on stderr: identical runs give identical bytes */
+		fprintf(stderr, "floquet: time: integration %.3g s, eigen and modes %.3g s\n", F.secs_integ, F.secs_eig);
 	dl_writer_comment(w, "branch rule: lambda = Log(mu)/T + i branch omega, the branch whose mode's periodic part "
 	                  "is dominated by its mean (dominance = energy share of that harmonic)");
 	dl_writer_columns(w, "re_mu im_mu abs_mu re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] branch dominance");

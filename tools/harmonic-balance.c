@@ -21,7 +21,7 @@
  *   re_mu im_mu abs_mu re_lambda[1/s] im_lambda[rad/s] f_hz[Hz]
  *   k_dom central edge f_phys_hz[Hz]
  * With --compare HMAX: the convergence table against floquet instead,
- *   H pencil nphys max_abs_err[1/s] max_rel_err edge secs_dggev[s]
+ *   H pencil nphys max_abs_err[1/s] max_rel_err edge  (timings: --timings, on stderr)
  * (err: each Floquet exponent against the nearest physical Hill one).
  *
  * Example
@@ -41,7 +41,7 @@
 
 typedef struct {
 	dl_hill_opts ho;
-	int all, digits, haveH;
+	int all, digits, haveH, timings;
 	long compare;        /* > 0: convergence table up to H = compare - 1 */
 	const char *in, *out;
 } options;
@@ -56,6 +56,7 @@ static void usage(FILE *f)
 	        "  --all                   print every finite eigenvalue, not only the physical ones\n"
 	        "  --compare HMAX          table of the error against floquet's exponents, H = 0..HMAX\n"
 	        "  --digits N              significant digits (default 17: round trip)\n"
+	        "  --timings               build and dggev times on stderr\n"
 	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
 	        "  -h, --help              this text\n"
 	        "  --version               version\n\n"
@@ -63,7 +64,7 @@ static void usage(FILE *f)
 	        "Example: linearize --model mathieu --set a=4.5 --set q=1 | harmonic-balance --compare 10\n");
 }
 
-enum { O_SEED = 256, O_ALL, O_COMPARE, O_DIGITS };
+enum { O_SEED = 256, O_ALL, O_COMPARE, O_DIGITS, O_TIMINGS };
 
 /* Highest harmonic accepted, a cap against typos: the pencil has 2 n (2H + 1)
  * rows, 24006 for a 3-DOF system at H = 2000, hours of dggev. */
@@ -83,6 +84,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 		o->compare = l + 1;   /* + 1: 0 means off */
 		return 1;
 	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
+	case O_TIMINGS: o->timings = 1; return 1;
 	case 'o': o->out = arg; return 1;
 	case DL_OPT_END:
 		if (o->ho.seed_form && (o->haveH || o->compare))
@@ -94,7 +96,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 
 static const struct option longopts[] = {
 	{"harmonics", 1, 0, 'H'}, {"seed-form", 0, 0, O_SEED}, {"all", 0, 0, O_ALL}, {"compare", 1, 0, O_COMPARE},
-	{"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
+	{"digits", 1, 0, O_DIGITS}, {"timings", 0, 0, O_TIMINGS}, {"output", 1, 0, 'o'}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 
 static void header(dl_writer *w, const dl_ltv *L)
 {
@@ -123,7 +125,8 @@ static int eigenvalues(const options *o, const dl_ltv *L, dl_writer *w, dl_err *
 	dl_writer_meta(w, "physical", "%d", R.nphys);
 	dl_writer_meta_double(w, "max_edge_weight", R.max_edge);
 	dl_writer_meta(w, "h_too_small", "%s", R.too_small ? "yes" : "no");
-	dl_writer_comment(w, "time: build %.3g s, dggev %.3g s", R.secs_build, R.secs_eig);
+	if (o->timings)  /* on stderr: identical runs give identical bytes */
+		fprintf(stderr, "%s: time: build %.3g s, dggev %.3g s\n", dl_prog(), R.secs_build, R.secs_eig);
 	dl_writer_columns(w, "re_mu im_mu abs_mu re_lambda[1/s] im_lambda[rad/s] f_hz[Hz] k_dom central edge f_phys_hz[Hz]");
 	if (R.too_small)
 		fprintf(stderr, "%s: warning: H = %d is too small: %d physical eigenvalues (want %d), edge weight %.2g "
@@ -164,7 +167,7 @@ static int compare(const options *o, const dl_ltv *L, dl_writer *w, dl_err *e)
 		dl_writer_meta(w, k, "%.17g %.17g", creal(F.lambda[j]), cimag(F.lambda[j]));
 	}
 	dl_writer_meta_double(w, "floquet_liouville_rel_residual", F.liouville_rel);
-	dl_writer_columns(w, "H pencil nphys max_abs_err[1/s] max_rel_err edge secs_dggev[s]");
+	dl_writer_columns(w, "H pencil nphys max_abs_err[1/s] max_rel_err edge");
 	for (int H = 0; H < o->compare; H++) {
 		dl_hill R;
 		dl_hill_opts ho = { H, 0 };
@@ -179,12 +182,32 @@ static int compare(const options *o, const dl_ltv *L, dl_writer *w, dl_err *e)
 			err = fmax(err, d);
 			rel = fmax(rel, d / fmax(cabs(F.lambda[j]), DBL_MIN));
 		}
-		double row[7] = { H, R.np, R.nphys, err, rel, R.max_edge, R.secs_eig };
-		dl_writer_row(w, row, 7);
+		double row[6] = { H, R.np, R.nphys, err, rel, R.max_edge };
+		dl_writer_row(w, row, 6);
+		if (o->timings)
+			fprintf(stderr, "%s: H = %d: dggev %.3g s\n", dl_prog(), H, R.secs_eig);
 		dl_hill_free(&R);
 	}
 	dl_floquet_free(&F);
 	return code;
+}
+
+/* The cost of the largest pencil asked for, refused before any work when
+ * it is beyond DL_HB_MAX_SECONDS: dggev's QZ costs about c N^3 for the
+ * N = 2 n (2H + 1) pencil, c = 4.4e-10 s measured on this 2-core machine
+ * (H = 500, n = 3: N = 6006, 95 s, 227 MB); memory about 8 N^2 bytes for
+ * each of the 4 matrices dggev holds. */
+#define DL_HB_SEC_PER_N3 4.4e-10
+#define DL_HB_MAX_SECONDS 600
+static int cost_check(const options *o, const dl_ltv *L, dl_err *e)
+{
+	int H = o->compare ? (int)o->compare - 1 : o->ho.seed_form ? 1 : o->ho.H;
+	double N = 2.0 * L->n * (2 * H + 1), t = DL_HB_SEC_PER_N3 * N * N * N;
+	if (t > DL_HB_MAX_SECONDS)
+		return dl_err_set(e, DL_EUSAGE, "--harmonics %d: a pencil of %.0f rows would take about %.0f s and %.1f GB "
+		                  "(more than %d s): lower H (Hill's exponents converge fast: docs/floquet.md)", H, N, t,
+		                  4 * 8 * N * N / 1e9, DL_HB_MAX_SECONDS);
+	return DL_OK;
 }
 
 int main(int argc, char **argv)
@@ -200,6 +223,8 @@ int main(int argc, char **argv)
 	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
 		return code == DL_CLI_DONE ? 0 : code;
 	if ((code = dl_ltv_read(o.in, &L, &e)) != DL_OK)
+		goto out;
+	if ((code = cost_check(&o, &L, &e)) != DL_OK)
 		goto out;
 	if (!(w = dl_writer_open_tool(o.out, o.digits, dl_prog(), DL_VERSION, &e))) {
 		code = e.code;

@@ -232,9 +232,9 @@ int main(int argc, char **argv)
 		if (o.progress)
 			fprintf(stderr, "%s: point %ld of %ld\n", dl_prog(), i + 1, o.points);
 	}
-	if (code == DL_OK)
-		dl_writer_comment(w, "time per point: system %.3g s, integration %.3g s, eigen %.3g s", t_build / o.points,
-		                  t_integ / o.points, t_eig / o.points);
+	if (code == DL_OK && o.progress)  /* on stderr: identical runs give identical bytes */
+		fprintf(stderr, "%s: time per point: system %.3g s, integration %.3g s, eigen %.3g s\n", dl_prog(),
+		        t_build / o.points, t_integ / o.points, t_eig / o.points);
 out:
 	code = dl_cli_exit(w, code, &e);
 	dl_params_free(&par);

@@ -53,6 +53,16 @@ near "$h" "$m1" 1e-9; t_ok $? "Hill's max |exp(lambda T)| = $h matches floquet"
 near "$(t_col "$T_TMP/cmp" max_abs_err | tail -1)" 0 1e-9; t_ok $? "comparison table converges"
 "$B/harmonic-balance" -H 1 "$T_TMP/f.ltv" >/dev/null 2>"$T_TMP/warn"
 grep -q "too small" "$T_TMP/warn"; t_ok $? "H = 1 warns: too small"
+# determinism: timings go to stderr behind --timings, never into the stream
+"$B/floquet" "$T_TMP/f.ltv" >"$T_TMP/d1" && "$B/floquet" --timings "$T_TMP/f.ltv" >"$T_TMP/d2" 2>"$T_TMP/dt" \
+	&& cmp -s "$T_TMP/d1" "$T_TMP/d2" && grep -q '^floquet: time: integration' "$T_TMP/dt"
+t_ok $? "floquet: identical runs give identical bytes; --timings on stderr"
+"$B/harmonic-balance" --compare 3 "$T_TMP/f.ltv" >"$T_TMP/d1" && "$B/harmonic-balance" --compare 3 "$T_TMP/f.ltv" >"$T_TMP/d2" \
+	&& cmp -s "$T_TMP/d1" "$T_TMP/d2" && ! grep -q secs "$T_TMP/d1"
+t_ok $? "harmonic-balance --compare: identical bytes, no timing column"
+"$B/linearize" --omega 300 --samples 8 >"$T_TMP/d3.ltv"
+t_run "harmonic-balance: H = 1500 on a 3-DOF system: refused before any work" 2 "rows would take about" \
+	"$B/harmonic-balance" -H 1500 "$T_TMP/d3.ltv"
 "$B/harmonic-balance" --seed-form "$T_TMP/f.ltv" >"$T_TMP/seed"
 t_ok "$(t_col "$T_TMP/seed" re_lambda | wc -l | awk '{ print ($1 == 4) ? 0 : 1 }')" "seed form: 4n = 4 eigenvalues"
 
