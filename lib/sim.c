@@ -113,6 +113,21 @@ double dl_sim_torque(const dl_model *m, int have_torque, double torque, double a
 	return compensate ? T0 - m->p.TLc : T0;
 }
 
+/* The model's domain along the whole run, before any work: a drifting
+ * delta0(t) = delta0 + rate t must stay within [0, 90) degrees. */
+static int drift_check(const dl_model *m, double t_end, dl_err *e)
+{
+	double d0 = m->p.delta0, r = m->p.delta0_rate, t_out;
+	if (r == 0)
+		return DL_OK;
+	t_out = r < 0 ? -d0 / r : (0.5 * M_PI - d0) / r;
+	if (t_out < t_end)
+		return dl_err_set(e, DL_EDATA, "delta0(t) = delta0 + delta0_rate t leaves [0, 90) deg at t = %.9g s "
+		                  "(delta0_deg = %g, delta0_rate_deg = %g, --t-end %g): shorten the run or the drift",
+		                  t_out, d0 * 180 / M_PI, r * 180 / M_PI, t_end);
+	return DL_OK;
+}
+
 int dl_sim_run(const dl_model *m, const dl_sim_opts *o, dl_sim_sink sink, void *user, double *stopped_at,
                dl_integ_stats *st, dl_err *e)
 {
@@ -128,6 +143,8 @@ int dl_sim_run(const dl_model *m, const dl_sim_opts *o, dl_sim_sink sink, void *
 	dl_state_map_init(&c.map, m, d ? d->x.nx : 0);
 	if (stopped_at)
 		*stopped_at = NAN;
+	if ((code = drift_check(m, o->t_end, e)) != DL_OK)
+		return code;
 	/* initial state: angles, then every shaft turning at speed_init.
 	 * phi' = W; with zero twist rate the output turns at W times the
 	 * instantaneous ratio at t = 0, which is 1 at phi = 0 for in-phase

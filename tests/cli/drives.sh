@@ -42,4 +42,10 @@ t_run "--voltage above Vmax" 2 "--voltage 60: above the supply limit Vmax = 48 V
 t_run "--torque with a controller" 2 "--torque, --accel and --no-compensation go with --drive torque" "$S" --drive pid --torque 3
 t_run "--ref-accel with a constant drive" 2 "--ref-accel and --ref-max go with a controller" "$S" --drive dc --voltage 3 --ref-accel 1
 t_run "PID II on the 2-DOF model" 2 "PID II (Kp2, Ki2, Kd2) needs the 3-DOF model" "$S" --model 2dof --drive pid --set Kp2=1
+# the model's domain along the run, checked before the work
+t_run "a drift of delta0 below 0 within the run: exit 1 with the time" 1 "leaves [0, 90) deg at t = 10 s" \
+	"$S" --set delta0_rate_deg=-1 --t-end 20
+tail -n 1 "$T_TMP/out" | grep -q '^# FAILED: delta0(t)'
+t_ok $? "... and stdout ends with # FAILED"
+t_run "a drift to 90 deg within the run: exit 1" 1 "leaves [0, 90) deg at t = 80 s" "$S" --set delta0_rate_deg=1 --t-end 100
 t_done
