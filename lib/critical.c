@@ -11,6 +11,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_roots.h>
 
+#include "cli.h"
 #include "eig.h"
 #include "num.h"
 #include "orbit.h"
@@ -313,12 +314,40 @@ int dl_crit_run(const dl_model *m, const dl_sim_opts *o, const dl_crit_rule *r, 
 	return classified_run(m, o, r, -1, NULL, v, e);
 }
 
+/* ---- the quantity sought ------------------------------------------------ */
+
+const dl_crit_quantity dl_crit_quantities[DL_CRIT_NFOR] = {
+	{DL_CRIT_FOR_DELTA0, "delta0", "delta0", "deg", DL_CRIT_COLUMNS, DL_CRIT_PASSAGE, DL_CRIT_LO_DEG, DL_CRIT_HI_DEG,
+	 DL_CRIT_TOL_DEG},
+	{DL_CRIT_FOR_VOLTAGE, "voltage", "V", "V", DL_CRIT_COLUMNS_V, DL_CRIT_CAPTURE, DL_CRIT_LO_V, DL_CRIT_HI_V,
+	 DL_CRIT_TOL_V},
+	{DL_CRIT_FOR_TORQUE, "torque", "T0", "N m", DL_CRIT_COLUMNS_T, DL_CRIT_CAPTURE, DL_CRIT_LO_NM, DL_CRIT_HI_NM,
+	 DL_CRIT_TOL_NM},
+};
+
+const dl_crit_quantity *dl_crit_quantity_find(const char *name)
+{
+	for (int i = 0; i < DL_CRIT_NFOR; i++)
+		if (!strcmp(dl_crit_quantities[i].name, name))
+			return &dl_crit_quantities[i];
+	return NULL;
+}
+
+const char *dl_crit_quantity_names(void) { return "delta0, voltage or torque"; }
+
 /* ---- bisection ---------------------------------------------------------- */
 
-static void verdict_text(char *buf, size_t n, double d, const dl_crit_verdict *v)
+static void verdict_text(char *buf, size_t n, const dl_crit_quantity *q, double d, const dl_crit_verdict *v)
 {
-	snprintf(buf, n, "delta0 = %.6g deg: %s (%s, t = %.6g s, mean speed %.6g rad/s, Omega_r %.6g rad/s)", d,
-	         dl_crit_class_name(v->cls), v->why, v->t, v->wbar, v->Omega_r);
+	snprintf(buf, n, "%s = %.6g %s: %s (%s, t = %.6g s, mean speed %.6g rad/s, Omega_r %.6g rad/s)", q->symbol, d,
+	         q->unit, dl_crit_class_name(v->cls), v->why, v->t, v->wbar, v->Omega_r);
+}
+
+/* Whether verdict class cls is the one wanted at the low end of the
+ * bracket (an undecided run counts as captured, as its verdict says). */
+static int is_lo(const dl_crit_quantity *q, int cls)
+{
+	return (cls == DL_CRIT_PASSAGE) == (q->lo_cls == DL_CRIT_PASSAGE);
 }
 
 void dl_crit_bisect_leaf(double lo, double hi, double tol, double x, double *L, double *H)
@@ -337,18 +366,20 @@ void dl_crit_bisect_leaf(double lo, double hi, double tol, double x, double *L, 
 }
 
 /* The verdicts known during one bisection: those of the runs made, and by
- * monotonicity every delta0 at or below a passage passes and every one at
- * or above a capture is captured.  Runs past KNOWN_MAX are not remembered
+ * monotonicity every value at or below one of the low end's class has that
+ * class (for delta0: passes) and every one at or above one of the other
+ * class has the other.  Runs past KNOWN_MAX are not remembered
  * (a bisection of doubles makes at most about 64 + 2 x 64). */
 #define KNOWN_MAX 256
 
 typedef struct {
+	const dl_crit_quantity *q;
 	dl_crit_classify_fn classify;
 	void *user;
 	double x[KNOWN_MAX];
 	dl_crit_verdict v[KNOWN_MAX];
 	int n, runs;
-	double pass_max, capt_min;
+	double lo_max, hi_min;  /* largest value of the low end's class, smallest of the other */
 } known;
 
 /* Verdict at d: a run's, or (implied != 0) one implied by monotonicity
@@ -361,9 +392,10 @@ static int verdict_at(known *k, double d, int implied, dl_crit_verdict *v, dl_er
 			*v = k->v[i];
 			return DL_OK;
 		}
-	if (implied && (d <= k->pass_max || d >= k->capt_min)) {
+	if (implied && (d <= k->lo_max || d >= k->hi_min)) {
+		int lo_cls = k->q->lo_cls, hi_cls = lo_cls == DL_CRIT_PASSAGE ? DL_CRIT_CAPTURE : DL_CRIT_PASSAGE;
 		memset(v, 0, sizeof *v);
-		v->cls = d <= k->pass_max ? DL_CRIT_PASSAGE : DL_CRIT_CAPTURE;
+		v->cls = d <= k->lo_max ? lo_cls : hi_cls;
 		return DL_OK;
 	}
 	if ((code = k->classify(d, v, k->user, e)) != DL_OK)
@@ -371,37 +403,47 @@ static int verdict_at(known *k, double d, int implied, dl_crit_verdict *v, dl_er
 	k->runs++;
 	if (k->n < KNOWN_MAX)
 		k->x[k->n] = d, k->v[k->n++] = *v;
-	if (v->cls == DL_CRIT_PASSAGE && d > k->pass_max)
-		k->pass_max = d;
-	if (v->cls != DL_CRIT_PASSAGE && d < k->capt_min)
-		k->capt_min = d;
+	if (is_lo(k->q, v->cls) && d > k->lo_max)
+		k->lo_max = d;
+	if (!is_lo(k->q, v->cls) && d < k->hi_min)
+		k->hi_min = d;
 	return DL_OK;
 }
 
-static int not_straddling(dl_err *e, double a, const dl_crit_verdict *va, double b, const dl_crit_verdict *vb)
+static int not_straddling(dl_err *e, const dl_crit_quantity *q, double a, const dl_crit_verdict *va, double b,
+                          const dl_crit_verdict *vb)
 {
 	char ta[320], tb[320];
-	verdict_text(ta, sizeof ta, a, va);
-	verdict_text(tb, sizeof tb, b, vb);
-	return dl_err_set(e, DL_ENUM,
-	                  "bisection bracket does not straddle the threshold (want passage at lo, capture at hi): %s; %s",
-	                  ta, tb);
+	int lo_pass = q->lo_cls == DL_CRIT_PASSAGE;
+	verdict_text(ta, sizeof ta, q, a, va);
+	verdict_text(tb, sizeof tb, q, b, vb);
+	return dl_err_set(e, DL_ENUM, "bisection bracket does not straddle the threshold (want %s at lo, %s at hi): %s; %s",
+	                  lo_pass ? "passage" : "capture", lo_pass ? "capture" : "passage", ta, tb);
 }
 
 int dl_crit_bisect_from(dl_crit_classify_fn classify, void *user, double lo, double hi, double tol, double a,
                         double b, dl_crit_bisect_result *r, dl_err *e)
 {
-	known k = {classify, user, {0}, {{0}}, 0, 0, -INFINITY, INFINITY};
+	return dl_crit_bisect_q(NULL, classify, user, lo, hi, tol, a, b, r, e);
+}
+
+int dl_crit_bisect_q(const dl_crit_quantity *q, dl_crit_classify_fn classify, void *user, double lo, double hi,
+                     double tol, double a, double b, dl_crit_bisect_result *r, dl_err *e)
+{
+	known k = {q ? q : &dl_crit_quantities[DL_CRIT_FOR_DELTA0], classify, user, {0}, {{0}}, 0, 0, -INFINITY,
+	           INFINITY};
 	dl_crit_verdict va, vb;
 	double L, H, w;
 	int code;
 
+	q = k.q;
 	if (!(lo < hi) || !isfinite(lo) || !isfinite(hi))
-		return dl_err_set(e, DL_EUSAGE, "bisection bracket [%g, %g] deg: need lo < hi", lo, hi);
+		return dl_err_set(e, DL_EUSAGE, "bisection bracket [%g, %g] %s: need lo < hi", lo, hi, q->unit);
 	if (!(tol > 0))
-		return dl_err_set(e, DL_EUSAGE, "bisection tolerance %g deg: must be positive", tol);
+		return dl_err_set(e, DL_EUSAGE, "bisection tolerance %g %s: must be positive", tol, q->unit);
 	if (!(lo <= a && a < b && b <= hi))
-		return dl_err_set(e, DL_EUSAGE, "bisection start [%g, %g] deg: need %g <= a < b <= %g", a, b, lo, hi);
+		return dl_err_set(e, DL_EUSAGE, "bisection start [%g, %g] %s: need %g <= a < b <= %g", a, b, q->unit, lo,
+		                  hi);
 	memset(r, 0, sizeof *r);
 	/* a down, b up onto leaf ends; w the width of a leaf */
 	dl_crit_bisect_leaf(lo, hi, tol, b, &L, &H);
@@ -411,13 +453,14 @@ int dl_crit_bisect_from(dl_crit_classify_fn classify, void *user, double lo, dou
 	w = H - L;
 	if ((code = verdict_at(&k, a, 0, &va, e)) != DL_OK || (code = verdict_at(&k, b, 0, &vb, e)) != DL_OK)
 		return code;
-	/* widen, doubling, until a passes and b is captured */
-	while (!(va.cls == DL_CRIT_PASSAGE && vb.cls == DL_CRIT_CAPTURE)) {
+	/* widen, doubling, until a has the low end's class (delta0: passes)
+	 * and b the other */
+	while (!(is_lo(q, va.cls) && !is_lo(q, vb.cls))) {
 		double d = b - a, x;
-		if ((va.cls != DL_CRIT_PASSAGE && vb.cls == DL_CRIT_PASSAGE) || (va.cls != DL_CRIT_PASSAGE && a <= lo) ||
-		    (vb.cls == DL_CRIT_PASSAGE && b >= hi))
-			return not_straddling(e, a, &va, b, &vb);
-		if (va.cls != DL_CRIT_PASSAGE) {  /* both captured: the threshold lies below a */
+		if ((!is_lo(q, va.cls) && is_lo(q, vb.cls)) || (!is_lo(q, va.cls) && a <= lo) ||
+		    (is_lo(q, vb.cls) && b >= hi))
+			return not_straddling(e, q, a, &va, b, &vb);
+		if (!is_lo(q, va.cls)) {  /* both of the high end's class: the threshold lies below a */
 			b = a, vb = va;
 			x = a - 2 * d + 0.5 * w;
 			if (x <= lo)
@@ -425,7 +468,7 @@ int dl_crit_bisect_from(dl_crit_classify_fn classify, void *user, double lo, dou
 			else
 				dl_crit_bisect_leaf(lo, hi, tol, x, &a, &H);
 			code = verdict_at(&k, a, 0, &va, e);
-		} else {  /* both pass: above b */
+		} else {  /* both of the low end's class: above b */
 			a = b, va = vb;
 			x = b + 2 * d - 0.5 * w;
 			if (x >= hi)
@@ -446,7 +489,7 @@ int dl_crit_bisect_from(dl_crit_classify_fn classify, void *user, double lo, dou
 			break;  /* bracket at the resolution of doubles */
 		if ((code = verdict_at(&k, mid, 1, &vm, e)) != DL_OK)
 			return code;
-		if (vm.cls == DL_CRIT_PASSAGE)
+		if (is_lo(q, vm.cls))
 			L = mid;
 		else
 			H = mid;
@@ -454,9 +497,9 @@ int dl_crit_bisect_from(dl_crit_classify_fn classify, void *user, double lo, dou
 	/* the final ends' own verdicts (run unless known: header section 4) */
 	if ((code = verdict_at(&k, L, 0, &r->vlo, e)) != DL_OK || (code = verdict_at(&k, H, 0, &r->vhi, e)) != DL_OK)
 		return code;
-	if (r->vlo.cls != DL_CRIT_PASSAGE || r->vhi.cls != DL_CRIT_CAPTURE)
-		return dl_err_set(e, DL_ENUM, "capture is not monotone in delta0 near %.9g deg: the final bracket's ends "
-		                  "are %s and %s", 0.5 * (L + H), dl_crit_class_name(r->vlo.cls),
+	if (!is_lo(q, r->vlo.cls) || is_lo(q, r->vhi.cls))
+		return dl_err_set(e, DL_ENUM, "capture is not monotone in %s near %.9g %s: the final bracket's ends "
+		                  "are %s and %s", q->symbol, 0.5 * (L + H), q->unit, dl_crit_class_name(r->vlo.cls),
 		                  dl_crit_class_name(r->vhi.cls));
 	r->lo = L;
 	r->hi = H;
@@ -590,12 +633,27 @@ void dl_crit_opts_default(dl_crit_opts *o)
 	o->run.sim.t_end = DL_CRIT_T_END;
 	o->run.sim.rate = DL_CRIT_RATE;
 	o->rule = dl_crit_rule_default(1);
-	o->lo = DL_CRIT_LO_DEG;
-	o->hi = DL_CRIT_HI_DEG;
-	o->tol = DL_CRIT_TOL_DEG;
+	dl_crit_opts_for(o, &dl_crit_quantities[DL_CRIT_FOR_DELTA0]);
 	o->guess_deg = NAN;
 	o->block = DL_CRIT_BLOCK;
 	o->after = DL_CRIT_AFTER;
+}
+
+void dl_crit_opts_for(dl_crit_opts *o, const dl_crit_quantity *q)
+{
+	o->q = q;
+	o->lo = q->lo;
+	o->hi = q->hi;
+	o->tol = q->tol;
+}
+
+const dl_drive_def *dl_crit_drive(const dl_crit_opts *o)
+{
+	switch (o->q->id) {
+	case DL_CRIT_FOR_VOLTAGE: return &dl_drive_defs[DL_DRIVE_DC];
+	case DL_CRIT_FOR_TORQUE: return &dl_drive_defs[DL_DRIVE_TORQUE];
+	default: return o->run.drive_def;
+	}
 }
 
 void dl_crit_case_init(dl_crit_case *c, dl_params *par, const dl_model *m, const char *name)
@@ -651,6 +709,40 @@ static int case_model(const dl_crit_case *c, double d, dl_model *m, dl_err *e)
 	return dl_model_init(m, c->def, c->par, e);
 }
 
+/* One trial of the quantity at x: the model, its drive and the orbit's
+ * view of that drive (a constant torque Tm and the damping c_in on the
+ * input, lib/orbit.h). */
+typedef struct {
+	dl_model m;
+	dl_drive d;
+	double Tm;    /* torque: T0 (- T_Lc); dc: k_t V / R_a */
+	double c_in;  /* dc: k_t k_b / R_a + b_m; torque: 0 */
+} trial;
+
+static int case_trial(const dl_crit_case *c, const dl_crit_opts *o, double x, trial *t, dl_err *e)
+{
+	const int q = o->q->id;
+	const dl_drive_def *def = dl_crit_drive(o);
+	double V = q == DL_CRIT_FOR_VOLTAGE ? x : o->run.voltage;
+	int code;
+
+	if ((code = case_model(c, q == DL_CRIT_FOR_DELTA0 ? x : NAN, &t->m, e)) != DL_OK)
+		return code;
+	t->Tm = q == DL_CRIT_FOR_TORQUE ? dl_sim_torque(&t->m, 1, x, 0, o->run.compensate)
+	                                : dl_runopt_torque(&o->run, &t->m);
+	t->c_in = 0;
+	/* a trial voltage is not held to Vmax (header section 6): 0 to the check */
+	if ((code = dl_drive_init(&t->d, def, c->par, &t->m, t->Tm, q == DL_CRIT_FOR_VOLTAGE ? 0 : V,
+	                          o->run.ref_accel, o->run.ref_max, e)) != DL_OK)
+		return code;
+	if (def->id == DL_DRIVE_DC) {
+		t->d.V = V;
+		t->Tm = t->d.kt * V / t->d.Ra;
+		t->c_in = t->d.kt * t->d.kb / t->d.Ra + t->d.bm;
+	}
+	return DL_OK;
+}
+
 static int case_rule(const dl_crit_opts *o, const dl_model *m, double Tm, dl_crit_rule *r, dl_err *e)
 {
 	*r = o->rule;
@@ -676,32 +768,56 @@ static void report(method_ctx *mc, const char *fmt, ...)
 	mc->o->report(line, mc->o->report_user);
 }
 
-/* The simulated classifier: one spin-up at delta0 = d. */
-static int classify_sim(double d, dl_crit_verdict *v, void *user, dl_err *e)
+/* The simulated classifier: one spin-up at the quantity's value x. */
+static int classify_sim(double x, dl_crit_verdict *v, void *user, dl_err *e)
 {
 	method_ctx *mc = user;
-	dl_model m;
+	const dl_crit_quantity *q = mc->o->q;
+	trial t;
 	dl_sim_opts so = mc->o->run.sim;
 	dl_crit_rule r;
 	int code;
 
-	if ((code = case_model(mc->c, d, &m, e)) != DL_OK)
+	if ((code = case_trial(mc->c, mc->o, x, &t, e)) != DL_OK)
 		return code;
-	so.Tm = dl_runopt_torque(&mc->o->run, &m);
+	so.Tm = t.Tm;
+	so.drive = &t.d;
 	so.progress = NULL;  /* one line per run instead */
-	if ((code = case_rule(mc->o, &m, so.Tm, &r, e)) != DL_OK)
+	if ((code = case_rule(mc->o, &t.m, so.Tm, &r, e)) != DL_OK)
 		return code;
-	if ((code = dl_crit_run(&m, &so, &r, v, e)) != DL_OK)
-		return dl_err_prefix(e, "%s, Dg x %g, delta0 = %g deg", mc->c->name, mc->c->dg_multiple, d);
-	report(mc, "delta0 = %.6g deg: %s at t = %.4g s (%s)", d, dl_crit_class_name(v->cls), v->t, v->why);
+	if ((code = dl_crit_run(&t.m, &so, &r, v, e)) != DL_OK)
+		return dl_err_prefix(e, "%s, Dg x %g, %s = %g %s", mc->c->name, mc->c->dg_multiple, q->symbol, x, q->unit);
+	report(mc, "%s = %.6g %s: %s at t = %.4g s (%s)", q->symbol, x, q->unit, dl_crit_class_name(v->cls), v->t,
+	       v->why);
 	return DL_OK;
 }
 
-/* The orbit criterion at delta0 = d over the classifier's range, or
- * (guess) the guess's (kept, or one peak search). */
+/* The peak of Tm_req(Omega) + slope Omega of the orbits with the drive's
+ * damping c_in over the classifier's range around Omega_r, or (guess) the
+ * guess's. */
+static int peak_search(const dl_model *m, double Omega_r, int guess, double c_in, double slope, double *Tpk,
+                       double *Wpk, dl_err *e)
+{
+	dl_orbit_opts oo;
+	int code;
+	dl_orbit_opts_default(&oo);
+	oo.c_in = c_in;
+	oo.peak_slope = slope;
+	code = dl_orbit_peak_torque_opts(m, &oo, (guess ? DL_CRIT_GUESS_W_LO : DL_CRIT_ORBIT_W_LO) * Omega_r,
+	                                 DL_CRIT_ORBIT_W_HI * Omega_r, guess ? DL_CRIT_GUESS_NGRID : DL_CRIT_ORBIT_NGRID,
+	                                 Tpk, Wpk, e);
+	if (code == DL_OK && !(isfinite(*Tpk) && isfinite(*Wpk)))
+		code = dl_err_set(e, DL_ENUM, "peak of Tm_req is not finite (%g N m at %g rad/s)", *Tpk, *Wpk);
+	return code;
+}
+
+/* The orbit criterion at the quantity's value d over the classifier's
+ * range, or (guess) the guess's (kept, or one peak search).  pt->Tpk is the
+ * peak of the constant part of the drive's torque (dc: k_t V / R_a). */
 static int orbit_peak(method_ctx *mc, double d, int guess, orbit_pt *pt, dl_err *e)
 {
-	dl_model m;
+	const dl_crit_quantity *q = mc->o->q;
+	trial t;
 	dl_crit_rule r;
 	int code;
 	for (int i = 0; i < mc->nmemo && i < ORBIT_MEMO; i++)
@@ -709,21 +825,17 @@ static int orbit_peak(method_ctx *mc, double d, int guess, orbit_pt *pt, dl_err 
 			*pt = mc->memo[i];
 			return DL_OK;
 		}
-	if ((code = case_model(mc->c, d, &m, e)) != DL_OK)
+	if ((code = case_trial(mc->c, mc->o, d, &t, e)) != DL_OK)
 		return code;
 	pt->d = d;
 	pt->guess = guess;
-	pt->Tm = dl_runopt_torque(&mc->o->run, &m);
-	if ((code = case_rule(mc->o, &m, pt->Tm, &r, e)) != DL_OK)
+	pt->Tm = t.Tm;
+	if ((code = case_rule(mc->o, &t.m, pt->Tm, &r, e)) != DL_OK)
 		return code;
 	pt->Omega_r = r.Omega_r;
-	code = dl_orbit_peak_torque(&m, (guess ? DL_CRIT_GUESS_W_LO : DL_CRIT_ORBIT_W_LO) * r.Omega_r,
-	                            DL_CRIT_ORBIT_W_HI * r.Omega_r, guess ? DL_CRIT_GUESS_NGRID : DL_CRIT_ORBIT_NGRID,
-	                            &pt->Tpk, &pt->Wpk, e);
-	if (code == DL_OK && !(isfinite(pt->Tpk) && isfinite(pt->Wpk)))
-		code = dl_err_set(e, DL_ENUM, "peak of Tm_req is not finite (%g N m at %g rad/s)", pt->Tpk, pt->Wpk);
+	code = peak_search(&t.m, r.Omega_r, guess, t.c_in, 0, &pt->Tpk, &pt->Wpk, e);
 	if (code != DL_OK)
-		return dl_err_prefix(e, "%s, Dg x %g, delta0 = %g deg", mc->c->name, mc->c->dg_multiple, d);
+		return dl_err_prefix(e, "%s, Dg x %g, %s = %g %s", mc->c->name, mc->c->dg_multiple, q->symbol, d, q->unit);
 	mc->searches++;
 	mc->memo[mc->nmemo++ % ORBIT_MEMO] = *pt;
 	return DL_OK;
@@ -831,31 +943,63 @@ fail:
 	return rc.err.code;
 }
 
+/* The orbit method's answer for voltage and torque (header section 6):
+ * the constant part of the drive torque at the peak of Tm_req, as a
+ * voltage or as T0.  *pt is the peak (over the guess's range with guess). */
+static int orbit_answer(method_ctx *mc, int guess, orbit_pt *pt, double *x, dl_err *e)
+{
+	trial t;
+	int code;
+	/* the value 0 only builds the model and the drive: the orbits do not
+	 * depend on it */
+	if ((code = orbit_peak(mc, 0, guess, pt, e)) != DL_OK || (code = case_trial(mc->c, mc->o, 0, &t, e)) != DL_OK)
+		return code;
+	if (mc->o->q->id == DL_CRIT_FOR_VOLTAGE)
+		*x = t.d.Ra / t.d.kt * pt->Tpk;
+	else
+		*x = pt->Tpk - t.Tm;  /* Tm = T0 - T_Lc: T0 = peak + T_Lc (t.Tm = -T_Lc at T0 = 0) */
+	return DL_OK;
+}
+
 /* The bisections: simulated runs or the orbit criterion, from the full
  * bracket or from the orbit criterion's root (header section 4). */
 static int run_bisection(const dl_crit_method *me, dl_crit_case *c, const dl_crit_opts *o, dl_crit_result *r,
                          dl_err *e)
 {
+	const dl_crit_quantity *q = o->q;
 	method_ctx mc = {.c = c, .o = o};
 	dl_crit_bisect_result br;
 	double a = o->lo, b = o->hi, g = NAN;
-	int code, sim = me->classify == classify_sim;
+	int code, sim = me->classify == classify_sim, lo_pass = q->lo_cls == DL_CRIT_PASSAGE;
 
 	if ((code = dl_params_set(c->par, "delta0_rate_deg", 0, "critical-angle", e)) != DL_OK)
 		return code;
+	r->line = NAN;
 	if (o->guess || !isnan(o->guess_deg)) {
-		double H, x;
+		double L, H, x;
+		orbit_pt pt;
 		g = o->guess_deg;
-		if (o->guess && (code = orbit_root(&mc, &g, &r->guess_evals, e)) != DL_OK)
+		if (o->guess && q->id == DL_CRIT_FOR_DELTA0 && (code = orbit_root(&mc, &g, &r->guess_evals, e)) != DL_OK)
 			return code;
+		if (o->guess && q->id != DL_CRIT_FOR_DELTA0) {
+			if ((code = orbit_answer(&mc, 1, &pt, &g, e)) != DL_OK)
+				return code;
+			r->guess_evals = mc.searches;
+			g = fmin(fmax(g, o->lo), o->hi);
+		}
 		dl_crit_bisect_leaf(o->lo, o->hi, o->tol, g, &a, &b);
-		/* bisect: a down to the lowest leaf wanted, through its middle x
-		 * (a node computed as a - k w could be off by rounding) */
-		x = a - (DL_CRIT_GUESS_LEAVES_BELOW - 0.5) * (b - a);
-		if (sim)
+		/* bisect: one end moved to the last leaf wanted on the passage side
+		 * (delta0: down, voltage and torque: up), through its middle x (a
+		 * node computed as a - k w could be off by rounding) */
+		if (sim && lo_pass) {
+			x = a - (DL_CRIT_GUESS_LEAVES_BELOW - 0.5) * (b - a);
 			dl_crit_bisect_leaf(o->lo, o->hi, o->tol, fmax(x, o->lo), &a, &H);
+		} else if (sim) {
+			x = b + (DL_CRIT_GUESS_LEAVES_BELOW - 0.5) * (b - a);
+			dl_crit_bisect_leaf(o->lo, o->hi, o->tol, fmin(x, o->hi), &L, &b);
+		}
 	}
-	if ((code = dl_crit_bisect_from(me->classify, &mc, o->lo, o->hi, o->tol, a, b, &br, e)) != DL_OK) {
+	if ((code = dl_crit_bisect_q(q, me->classify, &mc, o->lo, o->hi, o->tol, a, b, &br, e)) != DL_OK) {
 		if (code == DL_ENUM && sim)
 			dl_err_prefix(e, "%s, Dg x %g, horizon %g s", c->name, c->dg_multiple, o->run.sim.t_end);
 		return code;
@@ -865,12 +1009,17 @@ static int run_bisection(const dl_crit_method *me, dl_crit_case *c, const dl_cri
 	r->hi = br.hi;
 	r->t_horizon = sim ? o->run.sim.t_end : 0;
 	r->runs = sim ? br.runs : mc.searches;  /* orbit: the searches, the start's included */
-	r->Omega_r = br.vhi.Omega_r;
-	if (sim)
+	r->Omega_r = lo_pass ? br.vhi.Omega_r : br.vlo.Omega_r;  /* at the captured end */
+	if (sim && lo_pass)
 		snprintf(r->note, sizeof r->note,
 		         "%s Dg x %g: bisect: lo %.9g deg passes at t = %.6g s; hi %.9g deg: capture (%s, t = %.6g s, "
 		         "mean speed %.6g rad/s)",
 		         c->name, c->dg_multiple, br.lo, br.vlo.t, br.hi, br.vhi.why, br.vhi.t, br.vhi.wbar);
+	else if (sim)
+		snprintf(r->note, sizeof r->note,
+		         "%s Dg x %g: bisect: lo %.9g %s: capture (%s, t = %.6g s, mean speed %.6g rad/s); hi %.9g %s passes "
+		         "at t = %.6g s",
+		         c->name, c->dg_multiple, br.lo, q->unit, br.vlo.why, br.vlo.t, br.vlo.wbar, br.hi, q->unit, br.vhi.t);
 	else
 		snprintf(r->note, sizeof r->note,
 		         "%s Dg x %g: orbit: lo %.9g deg: peak Tm_req %.9g N m at %.9g rad/s; hi %.9g deg: peak %.9g N m "
@@ -878,8 +1027,10 @@ static int run_bisection(const dl_crit_method *me, dl_crit_case *c, const dl_cri
 		         c->name, c->dg_multiple, br.lo, br.vlo.peak, br.vlo.wbar, br.hi, br.vhi.peak, br.vhi.wbar);
 	if (o->guess || !isnan(o->guess_deg)) {
 		size_t n = strlen(r->note);
-		snprintf(r->note + n, sizeof r->note - n, "; started at [%.9g, %.9g] deg around %s %.9g deg", a, b,
-		         o->guess ? "the orbit criterion's root" : "--guess-deg", g);
+		snprintf(r->note + n, sizeof r->note - n, "; started at [%.9g, %.9g] %s around %s %.9g %s", a, b, q->unit,
+		         !o->guess ? (lo_pass ? "--guess-deg" : "--guess")
+		                   : lo_pass ? "the orbit criterion's root" : "the orbit method's answer",
+		         g, q->unit);
 		if (o->guess) {
 			n = strlen(r->note);
 			snprintf(r->note + n, sizeof r->note - n, " (%d peak searches)", r->guess_evals);
@@ -888,13 +1039,59 @@ static int run_bisection(const dl_crit_method *me, dl_crit_case *c, const dl_cri
 	return DL_OK;
 }
 
+/* The orbit method for voltage and torque: the peak itself (header section
+ * 6); for voltage also the quasi-static estimate V_line. */
+static int run_orbit_answer(dl_crit_case *c, const dl_crit_opts *o, dl_crit_result *r, dl_err *e)
+{
+	method_ctx mc = {.c = c, .o = o};
+	orbit_pt pt;
+	trial t;
+	double Tl, Wl;
+	int code;
+
+	if ((code = dl_params_set(c->par, "delta0_rate_deg", 0, "critical-angle", e)) != DL_OK ||
+	    (code = orbit_answer(&mc, 0, &pt, &r->crit, e)) != DL_OK)
+		return code;
+	r->lo = r->hi = r->crit;
+	r->t_horizon = 0;
+	r->Omega_r = pt.Omega_r;
+	r->line = NAN;
+	if (o->q->id == DL_CRIT_FOR_TORQUE) {
+		r->runs = mc.searches;
+		snprintf(r->note, sizeof r->note,
+		         "%s Dg x %g: orbit: peak Tm_req %.9g N m at %.9g rad/s; T_crit = peak + T_Lc = %.9g N m "
+		         "(compensation %s)",
+		         c->name, c->dg_multiple, pt.Tpk, pt.Wpk, r->crit, o->run.compensate ? "on" : "off: T_Lc not added");
+		return DL_OK;
+	}
+	if ((code = case_trial(c, o, 0, &t, e)) != DL_OK ||
+	    (code = peak_search(&t.m, pt.Omega_r, 0, 0, t.c_in, &Tl, &Wl, e)) != DL_OK)
+		return dl_err_prefix(e, "%s, Dg x %g, the torque drive under the motor line", c->name, c->dg_multiple);
+	r->runs = mc.searches + 1;
+	r->line = t.d.Ra / t.d.kt * Tl;
+	snprintf(r->note, sizeof r->note,
+	         "%s Dg x %g: orbit: under the motor (c_in %.9g N m s/rad) peak Tm_req %.9g N m at %.9g rad/s: V_crit "
+	         "= R_a/k_t x peak = %.9g V; the torque drive's Tm_req + c_in Omega peaks at %.9g N m at %.9g rad/s: "
+	         "V_line %.9g V, V_line - V_crit = %.6g V",
+	         c->name, c->dg_multiple, t.c_in, pt.Tpk, pt.Wpk, r->crit, Tl, Wl, r->line, r->line - r->crit);
+	return DL_OK;
+}
+
+static int run_orbit(const dl_crit_method *me, dl_crit_case *c, const dl_crit_opts *o, dl_crit_result *r,
+                     dl_err *e)
+{
+	if (o->q->id == DL_CRIT_FOR_DELTA0)
+		return run_bisection(me, c, o, r, e);
+	return run_orbit_answer(c, o, r, e);
+}
+
 /* Slope method: one run with delta0 drifting down, classified on the fly
  * (the classifier keeps every sample), stopped --after seconds and
  * DL_CRIT_SLOPE_TAIL_BLOCKS blocks past the passage. */
 static int run_slope(const dl_crit_method *me, dl_crit_case *c, const dl_crit_opts *o, dl_crit_result *r,
                      dl_err *e)
 {
-	dl_model m;
+	trial t;
 	dl_sim_opts so = o->run.sim;
 	dl_crit_rule rule;
 	dl_crit_classifier *cl = NULL;
@@ -908,14 +1105,15 @@ static int run_slope(const dl_crit_method *me, dl_crit_case *c, const dl_crit_op
 
 	(void)me;
 	if ((code = dl_params_set(c->par, "delta0_rate_deg", rate, "--drift", e)) != DL_OK ||
-	    (code = case_model(c, d_start, &m, e)) != DL_OK)
+	    (code = case_trial(c, o, d_start, &t, e)) != DL_OK)
 		return code;
 	so.t_end = slope_t_end(o, c);
-	so.Tm = dl_runopt_torque(&o->run, &m);
+	so.Tm = t.Tm;
+	so.drive = &t.d;
 	/* the stop rule's resonance speed: at the start of the drift */
-	if ((code = case_rule(o, &m, so.Tm, &rule, e)) != DL_OK)
+	if ((code = case_rule(o, &t.m, so.Tm, &rule, e)) != DL_OK)
 		return code;
-	code = classified_run(&m, &so, &rule, o->after + DL_CRIT_SLOPE_TAIL_BLOCKS * h, &cl, &v, e);
+	code = classified_run(&t.m, &so, &rule, o->after + DL_CRIT_SLOPE_TAIL_BLOCKS * h, &cl, &v, e);
 	if (code != DL_OK) {
 		dl_err_prefix(e, "%s, Dg x %g, slope run", c->name, c->dg_multiple);
 		goto out;
@@ -945,6 +1143,7 @@ static int run_slope(const dl_crit_method *me, dl_crit_case *c, const dl_crit_op
 		dl_crit_slope_free(&sl);
 		goto out;
 	}
+	r->line = NAN;
 	r->crit = d_start + rate * sl.t_knee;
 	r->hi = d_start + rate * (sl.t_knee - 0.5 * h);
 	r->lo = d_start + rate * (sl.t_knee + 0.5 * h);
@@ -973,18 +1172,30 @@ out:
 
 /* ---- header lines -------------------------------------------------------- */
 
+/* The header keys of the bracket: lo_deg (delta0), lo_V, lo_Nm. */
+static const char *bracket_key(const dl_crit_quantity *q, const char *end)
+{
+	static const char *keys[DL_CRIT_NFOR][3] = {
+		{"lo_deg", "hi_deg", "tol_deg"}, {"lo_V", "hi_V", "tol_V"}, {"lo_Nm", "hi_Nm", "tol_Nm"}};
+	return keys[q->id][end[0] == 'l' ? 0 : end[0] == 'h' ? 1 : 2];
+}
+
 static void header_bracket(dl_writer *w, const dl_crit_opts *o, double t_horizon)
 {
+	const dl_crit_quantity *q = o->q;
+	const int lo_pass = q->lo_cls == DL_CRIT_PASSAGE;
 	dl_writer_meta_double(w, "t_horizon", t_horizon);
-	dl_writer_meta_double(w, "lo_deg", o->lo);
-	dl_writer_meta_double(w, "hi_deg", o->hi);
-	dl_writer_meta_double(w, "tol_deg", o->tol);
+	if (q->id != DL_CRIT_FOR_DELTA0)
+		dl_writer_meta(w, "for", "%s (%s [%s]; capture at lo, passage at hi)", q->name, q->symbol, q->unit);
+	dl_writer_meta_double(w, bracket_key(q, "lo"), o->lo);
+	dl_writer_meta_double(w, bracket_key(q, "hi"), o->hi);
+	dl_writer_meta_double(w, bracket_key(q, "tol"), o->tol);
 	if (o->guess)
-		dl_writer_meta(w, "start", "%s", "leaves around the orbit criterion's root, widened until they straddle "
-		               "(lib/critical.h section 4)");
+		dl_writer_meta(w, "start", "leaves around the orbit %s, widened until they straddle (lib/critical.h "
+		               "section 4)", lo_pass ? "criterion's root" : "method's answer");
 	else if (!isnan(o->guess_deg))
-		dl_writer_meta(w, "start", "leaves around --guess-deg %.17g, widened until they straddle (lib/critical.h "
-		               "section 4)", o->guess_deg);
+		dl_writer_meta(w, "start", "leaves around --guess%s %.17g, widened until they straddle (lib/critical.h "
+		               "section 4)", lo_pass ? "-deg" : "", o->guess_deg);
 }
 
 static void header_bisect(dl_writer *w, const dl_crit_opts *o, const dl_crit_case *c)
@@ -995,12 +1206,31 @@ static void header_bisect(dl_writer *w, const dl_crit_opts *o, const dl_crit_cas
 	                  "t_horizon = %g s; capture otherwise%s",
 	                  o->rule.window, o->rule.margin, o->run.sim.t_end,
 	                  o->rule.steady > 0 ? ", or earlier when steady below Omega_r" : "");
-	dl_writer_comment(w, "bracket_deg = hi_deg - lo_deg: lo_deg passes, hi_deg is captured within t_horizon");
+	if (o->q->id == DL_CRIT_FOR_DELTA0)
+		dl_writer_comment(w, "bracket_deg = hi_deg - lo_deg: lo_deg passes, hi_deg is captured within t_horizon");
+	else
+		dl_writer_comment(w, "bracket = hi - lo [%s]: lo is captured, hi passes within t_horizon", o->q->unit);
 }
 
 static void header_orbit(dl_writer *w, const dl_crit_opts *o, const dl_crit_case *c)
 {
 	(void)c;
+	if (o->q->id == DL_CRIT_FOR_VOLTAGE) {
+		dl_writer_meta_double(w, "t_horizon", 0);
+		dl_writer_comment(w, "rule: V_crit = R_a/k_t x the peak of Tm_req(Omega) of the orbits under the motor "
+		                  "(input torque k_t V/R_a - c_in dphi) over [%g, %g] Omega_r; lo = hi = V_crit (a peak, "
+		                  "no bisection)", DL_CRIT_ORBIT_W_LO, DL_CRIT_ORBIT_W_HI);
+		dl_writer_comment(w, "V_line = R_a/k_t x the peak of the torque drive's Tm_req(Omega) + c_in Omega (the "
+		                  "quasi-static estimate); dV = V_line - V_crit");
+		return;
+	}
+	if (o->q->id == DL_CRIT_FOR_TORQUE) {
+		dl_writer_meta_double(w, "t_horizon", 0);
+		dl_writer_comment(w, "rule: T_crit = the peak of Tm_req(Omega) over [%g, %g] Omega_r%s; lo = hi = T_crit "
+		                  "(a peak, no bisection)", DL_CRIT_ORBIT_W_LO, DL_CRIT_ORBIT_W_HI,
+		                  o->run.compensate ? " + T_Lc (Tm = T0 - T_Lc)" : "");
+		return;
+	}
 	header_bracket(w, o, 0);
 	dl_writer_comment(w, "rule: passage when Tm exceeds the peak of Tm_req(Omega) over [%g, %g] Omega_r "
 	                  "(periodic orbits, quasi-static: no horizon)",
@@ -1026,7 +1256,7 @@ static void header_slope(dl_writer *w, const dl_crit_opts *o, const dl_crit_case
 const dl_crit_method dl_crit_methods[] = {
 	{"slope", NULL, run_slope, header_slope},
 	{"bisect", classify_sim, run_bisection, header_bisect},
-	{"orbit", classify_orbit, run_bisection, header_orbit},
+	{"orbit", classify_orbit, run_orbit, header_orbit},
 };
 const int dl_crit_nmethods = sizeof dl_crit_methods / sizeof dl_crit_methods[0];
 
@@ -1060,10 +1290,16 @@ void dl_crit_header(dl_writer *w, const dl_crit_method *m, const dl_crit_opts *o
 int dl_crit_opts_check(const dl_crit_method *m, const dl_crit_opts *o, dl_err *e)
 {
 	double nb = o->block * o->run.sim.rate;
+	const char *gsuf = o->q->id == DL_CRIT_FOR_DELTA0 ? "-deg" : "";
 	if (m->run != run_slope && !(o->run.sim.t_end * o->run.sim.rate <= DL_CRIT_MAX_SAMPLES))
 		return dl_err_set(e, DL_EUSAGE, "--t-end times --rate is over %g samples", DL_CRIT_MAX_SAMPLES);
-	if (!(o->lo < o->hi && o->lo >= 0 && o->hi < 90))
+	if (o->q->id != DL_CRIT_FOR_DELTA0 && m->run == run_slope)
+		return dl_err_set(e, DL_EUSAGE, "--for %s: the slope method finds delta0 only (its run drifts delta0); use "
+		                  "--method bisect or orbit", o->q->name);
+	if (o->q->id == DL_CRIT_FOR_DELTA0 && !(o->lo < o->hi && o->lo >= 0 && o->hi < 90))
 		return dl_err_set(e, DL_EUSAGE, "--lo-deg %g, --hi-deg %g: want 0 <= lo < hi < 90", o->lo, o->hi);
+	if (o->q->id != DL_CRIT_FOR_DELTA0 && !(o->lo < o->hi && o->lo >= 0 && isfinite(o->hi)))
+		return dl_err_set(e, DL_EUSAGE, "--lo %g, --hi %g [%s]: want 0 <= lo < hi", o->lo, o->hi, o->q->unit);
 	if (o->rule.steady > 0 && !(o->rule.steady_accel > 0))
 		return dl_err_set(e, DL_EUSAGE, "--steady-window needs --steady-accel");
 	if (m->run == run_slope && fabs(nb - floor(nb + 0.5)) > 1e-9)  /* 1e-9: decimal products, as 0.1 x 10 */
@@ -1072,9 +1308,13 @@ int dl_crit_opts_check(const dl_crit_method *m, const dl_crit_opts *o, dl_err *e
 		return dl_err_set(e, DL_EUSAGE, "--%s: for --method bisect or orbit, not slope",
 		                  o->guess ? "bracket-from-orbit" : "guess-deg");
 	if (o->guess && !isnan(o->guess_deg))
-		return dl_err_set(e, DL_EUSAGE, "--bracket-from-orbit and --guess-deg exclude each other");
+		return dl_err_set(e, DL_EUSAGE, "--bracket-from-orbit and --guess%s exclude each other", gsuf);
 	if (!isnan(o->guess_deg) && !(o->guess_deg >= o->lo && o->guess_deg <= o->hi))
-		return dl_err_set(e, DL_EUSAGE, "--guess-deg %g: outside the bracket [%g, %g]", o->guess_deg, o->lo, o->hi);
+		return dl_err_set(e, DL_EUSAGE, "--guess%s %g: outside the bracket [%g, %g]", gsuf, o->guess_deg, o->lo,
+		                  o->hi);
+	if (o->q->id != DL_CRIT_FOR_DELTA0 && m->run == run_orbit && (o->guess || !isnan(o->guess_deg)))
+		return dl_err_set(e, DL_EUSAGE, "--%s: --method orbit finds V_crit or T_crit without a bisection",
+		                  o->guess ? "bracket-from-orbit" : "guess");
 	if (m->classify == classify_sim && !(o->run.sim.t_end >= o->rule.window))
 		return dl_err_set(e, DL_EUSAGE,
 		                  "--window %g s is longer than the horizon --t-end %g s: no running mean, no verdict",
@@ -1082,9 +1322,50 @@ int dl_crit_opts_check(const dl_crit_method *m, const dl_crit_opts *o, dl_err *e
 	return DL_OK;
 }
 
+int dl_crit_opts_end(const dl_crit_method *m, dl_crit_opts *o, dl_err *e)
+{
+	const dl_crit_quantity *q = o->q;
+	dl_runopt *r = &o->run;
+	const int id = r->drive_def->id;
+	if (q->id == DL_CRIT_FOR_VOLTAGE && r->have_voltage)
+		return dl_err_set(e, DL_EUSAGE, "--voltage: --for voltage finds the voltage; drop --voltage");
+	if (q->id == DL_CRIT_FOR_VOLTAGE && id != DL_DRIVE_DC && id != DL_DRIVE_TORQUE)
+		return dl_err_set(e, DL_EUSAGE, "--drive %s: --for voltage drives the DC motor at a constant voltage "
+		                  "(--drive dc, the default here)", r->drive_def->name);
+	if (q->id == DL_CRIT_FOR_TORQUE && (r->have_torque || r->have_accel))
+		return dl_err_set(e, DL_EUSAGE, "--%s: --for torque finds the drive torque; drop it",
+		                  r->have_torque ? "torque" : "accel");
+	if (q->id == DL_CRIT_FOR_TORQUE && id != DL_DRIVE_TORQUE)
+		return dl_err_set(e, DL_EUSAGE, "--drive %s: --for torque is the constant-torque drive", r->drive_def->name);
+	if (q->id == DL_CRIT_FOR_DELTA0 && id != DL_DRIVE_DC && id != DL_DRIVE_TORQUE)
+		return dl_err_set(e, DL_EUSAGE, "--drive %s: critical-angle takes a constant torque or voltage (torque, dc)",
+		                  r->drive_def->name);
+	if (q->id == DL_CRIT_FOR_VOLTAGE) {  /* the dc drive, its voltage sought */
+		r->drive_def = &dl_drive_defs[DL_DRIVE_DC];
+		r->have_voltage = 1;
+		r->voltage = NAN;
+	}
+	if (dl_runopt_option(r, DL_OPT_END, NULL, e) < 0)
+		return e ? e->code : DL_EUSAGE;
+	return dl_crit_opts_check(m, o, e);
+}
+
 int dl_crit_prepare(const dl_crit_method *m, dl_crit_opts *o, const dl_crit_case *c, dl_err *e)
 {
 	double t_end;
+	int code;
+	if (o->q->id == DL_CRIT_FOR_TORQUE)
+		o->run.torque = NAN;  /* the header: the quantity sought */
+	if (o->run.drive_def->id == DL_DRIVE_DC) {  /* the drive of the header (a copy of the model gets J_m) */
+		dl_model mc;
+		if ((code = dl_model_init(&mc, c->def, c->par, e)) != DL_OK ||
+		    (code = dl_drive_init(&o->run.drive, o->run.drive_def, c->par, &mc, 0,
+		                          isnan(o->run.voltage) ? 0 : o->run.voltage, o->run.ref_accel, o->run.ref_max, e)) !=
+		        DL_OK)
+			return code;
+		o->run.drive.V = o->run.voltage;
+		o->run.sim.drive = &o->run.drive;
+	}
 	if (m->run != run_slope)
 		return DL_OK;
 	if (!(slope_drift(o, c) < 0))
@@ -1136,8 +1417,8 @@ static void put_num(FILE *f, double x, int digits)
 	fprintf(f, " %s", b);
 }
 
-void dl_crit_write_row(dl_writer *w, int digits, const dl_crit_method *m, const dl_crit_case *c,
-                       const dl_crit_result *r)
+void dl_crit_write_row(dl_writer *w, int digits, const dl_crit_opts *o, const dl_crit_method *m,
+                       const dl_crit_case *c, const dl_crit_result *r)
 {
 	FILE *f = dl_writer_file(w);
 	dl_writer_comment(w, "%s", r->note);
@@ -1150,6 +1431,11 @@ void dl_crit_write_row(dl_writer *w, int digits, const dl_crit_method *m, const 
 	put_num(f, r->hi, digits);
 	put_num(f, r->t_horizon, digits);
 	put_num(f, r->Omega_r, digits);
-	fprintf(f, " %d\n", r->runs);
+	fprintf(f, " %d", r->runs);
+	if (o->q->id == DL_CRIT_FOR_VOLTAGE) {
+		put_num(f, r->line, digits);
+		put_num(f, r->line - r->crit, digits);
+	}
+	fprintf(f, "\n");
 	fflush(f);
 }

@@ -70,6 +70,35 @@
  * 5. One case, one method: dl_crit_find() runs a method of the table
  *    dl_crit_methods (slope, bisect, orbit) on one parameter set with Dg
  *    scaled, and fills one row of the tool's table (dl_crit_result).
+ *
+ * 6. The quantity sought (dl_crit_opts.q, the table dl_crit_quantities):
+ *    delta0   the critical angle above (the default), under the run's drive
+ *             (torque, or dc at --voltage);
+ *    voltage  the smallest constant supply voltage V of the DC motor (drive
+ *             dc, lib/drive.h) for which a spin-up from rest at the case's
+ *             delta0 passes the resonance (issue 8 item 4, the seed's
+ *             future work);
+ *    torque   the smallest constant drive torque T0 (drive torque, Tm = T0 -
+ *             T_Lc with the seed's compensation, as simulate).
+ *    For voltage and torque passage is monotone the other way: a low value
+ *    is captured, a high one passes.  The bisection is the same with the
+ *    class expected at lo (dl_crit_quantity.lo_cls) swapped, so the tree,
+ *    the guess and the messages are those of sections 3 and 4.  Methods:
+ *    bisect   simulated spin-ups, the same classifier, horizon and rule;
+ *    orbit    no bisection: the periodic orbit under the motor at mean
+ *             speed Omega needs the constant torque Tm_req(Omega) whatever
+ *             V is (V enters only through k_t V / R_a; c_in = k_t k_b / R_a
+ *             + b_m is the motor's), so V_crit = R_a / k_t x the peak of
+ *             Tm_req(Omega) with c_in over the delta0 orbit method's range
+ *             [DL_CRIT_ORBIT_W_LO, DL_CRIT_ORBIT_W_HI] Omega_r.  Beside it
+ *             the quasi-static estimate V_line: the torque drive's Tm_req
+ *             (c_in = 0) drawn under the motor line, R_a / k_t x the peak of
+ *             Tm_req(Omega) + c_in Omega; V_line - V_crit is what the
+ *             back-EMF acting on the speed ripple changes.  Torque: T_crit =
+ *             the peak of Tm_req (c_in = 0) + T_Lc when compensating.
+ *    slope    refused (its drift is a drift of delta0).
+ *    A trial voltage is not held to the motor's Vmax: V_crit above Vmax
+ *    says that the motor at its limit is captured.
  */
 #ifndef DL_CRITICAL_H
 #define DL_CRITICAL_H
@@ -165,12 +194,47 @@ int dl_crit_classifier_verdict(const dl_crit_classifier *c, double t_end, dl_cri
  * earlier than one window. */
 int dl_crit_run(const dl_model *m, const dl_sim_opts *o, const dl_crit_rule *r, dl_crit_verdict *v, dl_err *e);
 
-/* Bisection on delta0 [deg].  classify() runs one case at delta0_deg and
- * fills v (returns DL_OK or an error code with e filled). */
-typedef int (*dl_crit_classify_fn)(double delta0_deg, dl_crit_verdict *v, void *user, dl_err *e);
+/* The quantity sought (header section 6). */
+enum { DL_CRIT_FOR_DELTA0 = 0, DL_CRIT_FOR_VOLTAGE, DL_CRIT_FOR_TORQUE, DL_CRIT_NFOR };
+
+typedef struct dl_crit_quantity {
+	int id;                /* DL_CRIT_FOR_* */
+	const char *name;      /* --for NAME */
+	const char *symbol;    /* in messages: "delta0", "V", "T0" */
+	const char *unit;      /* in messages: "deg", "V", "N m" */
+	const char *columns;   /* the table's column line */
+	int lo_cls;            /* class at the bracket's low end: passage (delta0) or capture */
+	double lo, hi, tol;    /* default bracket and tolerance, in the unit */
+} dl_crit_quantity;
+
+/* Default brackets.  delta0: DL_CRIT_LO_DEG, DL_CRIT_HI_DEG,
+ * DL_CRIT_TOL_DEG below.  Voltage [V]: 0 V does not turn the shaft
+ * (captured in every case); 200 V is far above the passage voltages of the
+ * drive runs at delta0 = 25 deg (35-40 V subcritical, 60-80 V
+ * supercritical, docs/drives.md); 0.5 V is about 1 % of those.  Torque
+ * [N m]: 0 (with the compensation Tm = -T_Lc: nothing turns); 2000 N m, above
+ * the orbit's peak Tm_req at 35 deg in both sets; 0.5 N m as the volts. */
+#define DL_CRIT_LO_V 0.0
+#define DL_CRIT_HI_V 200.0
+#define DL_CRIT_TOL_V 0.5
+#define DL_CRIT_LO_NM 0.0
+#define DL_CRIT_HI_NM 2000.0
+#define DL_CRIT_TOL_NM 0.5
+
+extern const dl_crit_quantity dl_crit_quantities[DL_CRIT_NFOR];
+/* NULL when there is none of that name. */
+const dl_crit_quantity *dl_crit_quantity_find(const char *name);
+/* "delta0, voltage or torque", for messages. */
+const char *dl_crit_quantity_names(void);
+
+/* Bisection on a quantity (delta0 [deg] unless said otherwise).
+ * classify() runs one case at the value x and fills v (returns DL_OK or an
+ * error code with e filled). */
+typedef int (*dl_crit_classify_fn)(double x, dl_crit_verdict *v, void *user, dl_err *e);
 
 typedef struct dl_crit_bisect_result {
-	double lo, hi;            /* final bracket [deg]: lo passes, hi is captured */
+	double lo, hi;            /* final bracket [deg]: lo passes, hi is captured (dl_crit_bisect_q: the
+	                             quantity's unit, lo of class lo_cls) */
 	double crit;              /* (lo + hi) / 2 */
 	int runs;                 /* classifications made */
 	dl_crit_verdict vlo, vhi; /* verdicts at the final lo and hi */
@@ -195,6 +259,11 @@ int dl_crit_bisect_from(dl_crit_classify_fn classify, void *user, double lo, dou
  * (the nodes computed as dl_crit_bisect computes them, bit for bit; a node
  * equal to x counts as below it). */
 void dl_crit_bisect_leaf(double lo, double hi, double tol, double x, double *L, double *H);
+/* dl_crit_bisect_from on quantity q (NULL: delta0): the class q->lo_cls is
+ * wanted at lo, the other at hi, and the messages name q's symbol and unit.
+ * With lo_cls = DL_CRIT_CAPTURE, r->lo is captured and r->hi passes. */
+int dl_crit_bisect_q(const dl_crit_quantity *q, dl_crit_classify_fn classify, void *user, double lo, double hi,
+                     double tol, double a, double b, dl_crit_bisect_result *r, dl_err *e);
 
 /* The slope method on a sampled series, x = angle [rad] (kind
  * DL_CRIT_ANGLE) or speed [rad/s] (DL_CRIT_SPEED, integrated to the angle
@@ -272,7 +341,8 @@ void dl_crit_slope_free(dl_crit_slope *r);
 #define DL_CRIT_MAX_SAMPLES 1e8
 /* The simulated bisection's guess (--bracket-from-orbit): the runs start
  * at the ends of the leaf holding the orbit criterion's root delta0* and of
- * the leaf below it.  With a finite horizon the simulated threshold lies at
+ * the leaf below it (voltage, torque: the leaf of the orbit answer and the
+ * one above it, the passage side again).  With a finite horizon the simulated threshold lies at
  * or below the quasi-static one: 0, 1, 2 and 4 leaves below it in Table 3.2
  * (subcritical; supercritical Dg, 2 Dg, 3 Dg), so two leaves hold four of
  * the six cases in 3 runs and the others cost one widening and 2 runs
@@ -299,9 +369,11 @@ typedef struct dl_crit_opts {
 	                             is used by the slope method's one long run only */
 	double omega_r;           /* resonance speed [rad/s]; 0: computed per run (dl_crit_resonance) */
 	dl_crit_rule rule;        /* margin, window, steady test; Omega_r filled per run */
-	double lo, hi, tol;       /* bisection bracket and tolerance [deg] (slope: lo ends the drift) */
-	int guess;                /* bisect, orbit: start from the orbit criterion's root (section 4) */
-	double guess_deg;         /* or from this delta0 [deg], e.g. an orbit row's; NAN: neither */
+	const dl_crit_quantity *q;  /* the quantity sought (section 6); default delta0 */
+	double lo, hi, tol;       /* bisection bracket and tolerance in q's unit (slope: lo ends the drift) */
+	int guess;                /* bisect, orbit: start from the orbit criterion's root (section 4; for
+	                             voltage and torque from the orbit method's answer) */
+	double guess_deg;         /* or from this value in q's unit, e.g. an orbit row's; NAN: neither */
 	double drift;             /* slope: d delta0/dt [deg/s] < 0; 0: the parameter delta0_rate_deg if
 	                             non-zero, else DL_CRIT_DRIFT_DEG */
 	double block, after;      /* slope: block width [s], knee search past the passage [s] */
@@ -312,6 +384,12 @@ typedef struct dl_crit_opts {
 } dl_crit_opts;
 
 void dl_crit_opts_default(dl_crit_opts *o);
+/* The quantity q with its default bracket (lo, hi, tol). */
+void dl_crit_opts_for(dl_crit_opts *o, const dl_crit_quantity *q);
+/* The drive the quantity's runs use: dc for voltage, torque for torque,
+ * the run options' own for delta0 (its keys go into the parameters:
+ * dl_setup.drive). */
+const dl_drive_def *dl_crit_drive(const dl_crit_opts *o);
 
 /* One case: a parameter set with Dg scaled by dg_multiple.  The methods set
  * delta0_deg, Dg and delta0_rate_deg in *par as they go. */
@@ -330,8 +408,10 @@ void dl_crit_case_init(dl_crit_case *c, dl_params *par, const dl_model *m, const
 
 /* One row of the table. */
 typedef struct dl_crit_result {
-	double crit;              /* delta0_crit [deg] */
-	double lo, hi;            /* bracket [deg]: lo passes, hi is captured (slope: the knee's block) */
+	double crit;              /* delta0_crit [deg], V_crit [V] or T_crit [N m] */
+	double lo, hi;            /* bracket [deg]: lo passes, hi is captured (slope: the knee's block);
+	                             voltage, torque: lo is captured, hi passes (orbit: lo = hi = crit) */
+	double line;              /* voltage, orbit: the quasi-static estimate V_line [V]; else NAN */
 	double t_horizon;         /* [s]; 0: no horizon (orbit) */
 	double Omega_r;           /* resonance speed at hi (bisections) or at delta0_crit (slope) [rad/s] */
 	int runs;                 /* simulated runs (bisect, slope) or orbit peak searches (orbit, the
@@ -359,12 +439,24 @@ const char *dl_crit_method_names(void);
 
 /* Checks across options that need no parameters (DL_EUSAGE naming the
  * options): the bracket, the steady test, --window against the horizon,
- * --block against --rate, the guess (--bracket-from-orbit, --guess-deg). */
+ * --block against --rate, the guess (--bracket-from-orbit, --guess-deg),
+ * the quantity against the method (slope: delta0 only) and the drive
+ * (voltage: dc without --voltage; torque: torque without --torque or
+ * --accel; delta0: torque or dc). */
 int dl_crit_opts_check(const dl_crit_method *m, const dl_crit_opts *o, dl_err *e);
+/* The checks of a tool's options when parsing ends (DL_OPT_END, the
+ * options as given): the quantity against the drive options (voltage: no
+ * --voltage, drive dc or not given; torque: no --torque or --accel, drive
+ * torque; delta0: drive torque or dc), then the run options' own checks
+ * (dl_runopt_option with DL_OPT_END; for voltage the drive is set to dc
+ * with V = NAN, the quantity sought), then dl_crit_opts_check. */
+int dl_crit_opts_end(const dl_crit_method *m, dl_crit_opts *o, dl_err *e);
 /* Checks of a case before any run (DL_EUSAGE): the slope run starts above
  * lo, drifts down, and its horizon holds one window; the slope's horizon
  * (--t-end, else the time delta0 takes to drift down to lo) is then set in
- * o->run.sim.t_end, so that the run options' header tells it. */
+ * o->run.sim.t_end, so that the run options' header tells it.  The run
+ * options' drive o->run.drive is built for the header (voltage: V = NAN,
+ * the quantity sought; torque: o->run.torque = NAN). */
 int dl_crit_prepare(const dl_crit_method *m, dl_crit_opts *o, const dl_crit_case *c, dl_err *e);
 /* Header lines of the method and rule (method, omega_r, margin, window,
  * steady test, then the method's own; the run options' lines, rate
@@ -373,13 +465,20 @@ void dl_crit_header(dl_writer *w, const dl_crit_method *m, const dl_crit_opts *o
 /* The column line of the table. */
 #define DL_CRIT_COLUMNS                                                                                            \
 	"case Dg_multiple delta0_crit_deg method bracket_deg lo_deg hi_deg t_horizon[s] omega_r[rad/s] runs"
+/* --for voltage: V_line is the orbit rows' quasi-static estimate and dV =
+ * V_line - V_crit (nan on bisect rows: not computed); --for torque. */
+#define DL_CRIT_COLUMNS_V                                                                                          \
+	"case Dg_multiple V_crit[V] method bracket[V] lo[V] hi[V] t_horizon[s] omega_r[rad/s] runs V_line[V] dV[V]"
+#define DL_CRIT_COLUMNS_T                                                                                          \
+	"case Dg_multiple T_crit[N*m] method bracket[N*m] lo[N*m] hi[N*m] t_horizon[s] omega_r[rad/s] runs"
 
 /* The critical angle of case c by method m: one row. */
 int dl_crit_find(const dl_crit_method *m, dl_crit_case *c, const dl_crit_opts *o, dl_crit_result *r, dl_err *e);
-/* The row r of case c: its note as a comment, then the DL_CRIT_COLUMNS
- * (numbers to digits significant digits), flushed. */
-void dl_crit_write_row(dl_writer *w, int digits, const dl_crit_method *m, const dl_crit_case *c,
-                       const dl_crit_result *r);
+/* The row r of case c: its note as a comment, then the columns of the
+ * quantity o->q (q->columns; numbers to digits significant digits),
+ * flushed. */
+void dl_crit_write_row(dl_writer *w, int digits, const dl_crit_opts *o, const dl_crit_method *m,
+                       const dl_crit_case *c, const dl_crit_result *r);
 /* The rows' case name into buf: name (--case) if not NULL, else the base
  * name of pfile (the last -p file) without ".par", else "default"; "case"
  * if that is empty or holds a blank. */

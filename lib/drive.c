@@ -296,7 +296,9 @@ void dl_drive_header(dl_writer *w, const dl_drive *d)
 	dl_writer_meta(w, "drive", "%s", d->def->name);
 	if (d->def->id == DL_DRIVE_TORQUE)
 		return;
-	if (d->def->id == DL_DRIVE_DC)
+	if (d->def->id == DL_DRIVE_DC && isnan(d->V))
+		dl_writer_meta(w, "voltage", "%s", "not fixed: the quantity sought (critical-angle --for voltage)");
+	else if (d->def->id == DL_DRIVE_DC)
 		dl_writer_meta_double(w, "voltage", d->V);
 	if (d->def->motor) {
 		dl_writer_meta_double(w, "motor_kt", d->kt);

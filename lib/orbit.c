@@ -383,7 +383,7 @@ static double neg_torque(double W, void *user)
 		return GSL_NAN;
 	}
 	dl_orbit_free(&o);
-	return -o.Tm;
+	return -(o.Tm + (p->opts ? p->opts->peak_slope * W : 0));
 }
 
 int dl_orbit_peak_torque(const dl_model *m, double W_lo, double W_hi, int ngrid, double *Tpk, double *Wpk,

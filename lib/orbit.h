@@ -56,6 +56,12 @@ typedef struct dl_orbit_opts {
 	 * acts on the speed ripple along the orbit too, and the orbit's
 	 * multipliers are those under the motor. */
 	double c_in;
+	/* dl_orbit_peak_torque_opts only: the peak of Tm_req(Omega) +
+	 * peak_slope Omega instead of Tm_req's [N m s/rad], default 0.  The
+	 * torque drive's characteristic (c_in = 0) drawn under a motor line of
+	 * slope c (peak_slope = c) is the quasi-static estimate of the motor's
+	 * constant torque k_t V / R_a that holds Omega (lib/critical.h). */
+	double peak_slope;
 } dl_orbit_opts;
 
 void dl_orbit_opts_default(dl_orbit_opts *o);

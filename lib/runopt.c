@@ -135,10 +135,13 @@ void dl_runopt_header(dl_writer *w, const dl_runopt *r, const dl_model *m)
 	}
 	if (r->have_accel)
 		dl_writer_meta_double(w, "accel", r->accel);
+	else if (isnan(r->torque))
+		dl_writer_meta(w, "torque", "%s", "not fixed: the quantity sought T0 (critical-angle --for torque)");
 	else
 		dl_writer_meta_double(w, "torque", r->torque);
 	dl_writer_meta(w, "compensation", "%s", r->compensate ? "seed eq. 3.6: Tm = T0 - T_Lc" : "none");
-	dl_writer_meta_double(w, "Tm", dl_runopt_torque(r, m));
+	if (!isnan(r->torque) || r->have_accel)
+		dl_writer_meta_double(w, "Tm", dl_runopt_torque(r, m));
 integ:
 	dl_writer_meta(w, "integrator", "%s", dl_integ_method_name(r->sim.integ.method));
 	dl_writer_meta_double(w, "rtol", r->sim.integ.rtol);
