@@ -209,17 +209,18 @@ typedef struct dl_crit_quantity {
 
 /* Default brackets.  delta0: DL_CRIT_LO_DEG, DL_CRIT_HI_DEG,
  * DL_CRIT_TOL_DEG below.  Voltage [V]: 0 V does not turn the shaft
- * (captured in every case); 200 V is far above the passage voltages of the
- * drive runs at delta0 = 25 deg (35-40 V subcritical, 60-80 V
- * supercritical, docs/drives.md); 0.5 V is about 1 % of those.  Torque
- * [N m]: 0 (with the compensation Tm = -T_Lc: nothing turns); 2000 N m, above
- * the orbit's peak Tm_req at 35 deg in both sets; 0.5 N m as the volts. */
+ * (captured in every case); 500 V is twice the largest orbit answer of the
+ * table (244 V, supercritical 35 deg, docs/drives.md); 0.5 V is about 1 %
+ * of the passage voltages at 25 deg (37 V subcritical, 61 V supercritical).
+ * Torque [N m]: 0 (with the compensation Tm = -T_Lc: nothing turns);
+ * 10000 N m, above the orbit's peak Tm_req at 35 deg in both sets (6200 N m
+ * supercritical); 1 N m, 0.1 % of the 25 deg answers (850-1600 N m). */
 #define DL_CRIT_LO_V 0.0
-#define DL_CRIT_HI_V 200.0
+#define DL_CRIT_HI_V 500.0
 #define DL_CRIT_TOL_V 0.5
 #define DL_CRIT_LO_NM 0.0
-#define DL_CRIT_HI_NM 2000.0
-#define DL_CRIT_TOL_NM 0.5
+#define DL_CRIT_HI_NM 10000.0
+#define DL_CRIT_TOL_NM 1.0
 
 extern const dl_crit_quantity dl_crit_quantities[DL_CRIT_NFOR];
 /* NULL when there is none of that name. */

@@ -121,7 +121,7 @@ static void usage(FILE *f)
 	        "                          they straddle: the same answer in fewer runs\n"
 	        "  --guess-deg D           the same around D (e.g. an orbit row's delta0_crit_deg)\n"
 	        "  --lo X, --hi X, --tol X --for voltage, torque: bracket [V or N m] (lo captured, hi passes;\n"
-	        "                          default 0, 200, 0.5 V or 0, 2000, 0.5 N m)\n"
+	        "                          default 0, 500, 0.5 V or 0, 10000, 1 N m)\n"
 	        "  --guess X               --for voltage, torque: start around X (--bracket-from-orbit: the orbit's)\n"
 	        "slope:\n"
 	        "  --drift R               d delta0/dt [deg/s] (default delta0_rate_deg if set, else -0.05)\n"
