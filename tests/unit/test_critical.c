@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "critical.h"
+#include "orbit.h"
 #include "setup.h"
 #include "tap.h"
 #include "testmodel.h"
@@ -340,6 +341,120 @@ static void test_bisect_from(void)
 	   "bisect from a guess: a >= b, or a start outside [lo, hi], refused");
 }
 
+/* ---- the reversed bisection: voltage and torque (critical.h section 6) ---- */
+
+/* A toy voltage: the spin-up's captured speed rises with V and passes
+ * (1 + margin) Omega_r = 420 rad/s when 400 (1 + 0.2 (V - 37.3)) > 420, i.e.
+ * above V* = 37.55 V: low voltages are captured, high ones pass. */
+static int toy_volts(double V, dl_crit_verdict *v, void *user, dl_err *e)
+{
+	toy *ty = user;
+	dl_crit_rule r = dl_crit_rule_default(400);
+	double wc[1];
+	ty->calls++;
+	wc[0] = ty->all_capture ? 300 : 400 * (1 + 0.2 * (V - 37.3));
+	if (classify_curve(&r, toy_angle, wc, 0.1, 120, v) != 0)
+		return dl_err_set(e, DL_EDATA, "toy failed");
+	return DL_OK;
+}
+
+static void test_bisect_reversed(void)
+{
+	const dl_crit_quantity *qv = dl_crit_quantity_find("voltage");
+	static const double starts[][2] = {{37, 38}, {10, 12}, {80, 90}, {0, 100}, {99, 100}};
+	toy ty = {0, 0};
+	dl_crit_bisect_result full, br;
+	dl_err e = {0};
+	double L, H;
+	int code, same = 1;
+
+	ok(qv && qv->lo_cls == DL_CRIT_CAPTURE && dl_crit_quantity_find("torque") &&
+	       dl_crit_quantity_find("delta0")->lo_cls == DL_CRIT_PASSAGE && !dl_crit_quantity_find("volts"),
+	   "quantity table: delta0 (passage at lo), voltage and torque (capture at lo)");
+	code = dl_crit_bisect_q(qv, toy_volts, &ty, 0, 100, 0.1, 0, 100, &full, &e);
+	ok(code == DL_OK, "reversed bisection on the toy voltage: %s", code ? e.msg : "ok");
+	ok(full.lo <= 37.55 && full.hi >= 37.55 && full.hi - full.lo <= 0.1,
+	   "reversed bisection: bracket [%.5f, %.5f] V holds the threshold 37.55 V, at most 0.1 V wide", full.lo,
+	   full.hi);
+	ok(full.vlo.cls == DL_CRIT_CAPTURE && full.vhi.cls == DL_CRIT_PASSAGE,
+	   "reversed bisection: lo is captured, hi passes");
+	/* 100 / 2^k <= 0.1: k = 10 halvings, plus the two ends */
+	ok(full.runs == 12, "reversed bisection: 2 + ceil(log2(100 / 0.1)) = 12 classifications (got %d)", full.runs);
+	dl_crit_bisect_leaf(0, 100, 0.1, 37.55, &L, &H);
+	ok(L == full.lo && H == full.hi, "reversed bisection: the leaf of 37.55 V in the same tree, exactly");
+	for (size_t i = 0; i < sizeof starts / sizeof starts[0]; i++) {
+		ty.calls = 0;
+		code = dl_crit_bisect_q(qv, toy_volts, &ty, 0, 100, 0.1, starts[i][0], starts[i][1], &br, &e);
+		if (code != DL_OK || br.lo != full.lo || br.hi != full.hi || br.runs != ty.calls) {
+			same = 0;
+			diag("start [%g, %g]: code %d (%s), [%.17g, %.17g]", starts[i][0], starts[i][1], code, code ? e.msg : "",
+			     br.lo, br.hi);
+		}
+	}
+	ok(same, "reversed bisection from 5 starts (straddling, both captured, both passing, full, at the top): "
+	   "the full bisection's leaf");
+	ty.all_capture = 1;
+	code = dl_crit_bisect_q(qv, toy_volts, &ty, 0, 100, 0.1, 0, 100, &br, &e);
+	ok(code == DL_ENUM && strstr(e.msg, "want capture at lo, passage at hi") && strstr(e.msg, "V = 100 V: capture"),
+	   "reversed bisection, no passage up to hi: refused naming the unit and the ends (%s)", e.msg);
+}
+
+/* The orbit method for voltage: V_crit = R_a/k_t x the peak of Tm_req of
+ * the orbits under the motor (c_in = k_t k_b / R_a + b_m), searched here
+ * independently with lib/orbit on the same range; and the quasi-static
+ * V_line beside it. */
+static void test_orbit_voltage(void)
+{
+	static const char *const sets[] = {"delta0_deg=15"};
+	dl_setup su = {.model = "3dof", .npfile = 1, .pfile = {"supercritical.par"}};
+	dl_params par = {0};
+	dl_model m;
+	dl_crit_opts o;
+	dl_crit_case cc;
+	dl_crit_result r;
+	dl_orbit_opts oo;
+	dl_drive d;
+	dl_err e = {0};
+	double Wr, Tpk, Wpk, c_in;
+	int code;
+	char path[512];
+	const char *top = getenv("DL_TOP");
+
+	snprintf(path, sizeof path, "%s/datasets/params/supercritical.par", top ? top : ".");
+	su.pfile[0] = path;
+	su.set[0] = sets[0];
+	su.nset = 1;
+	su.drive = &dl_drive_defs[DL_DRIVE_DC];
+	if (dl_setup_model(&su, &par, &m, &e) != DL_OK) {
+		ok(0, "orbit voltage: set-up: %s", e.msg);
+		return;
+	}
+	dl_crit_opts_default(&o);
+	dl_crit_opts_for(&o, dl_crit_quantity_find("voltage"));
+	dl_crit_case_init(&cc, &par, &m, "super15");
+	code = dl_crit_find(dl_crit_method_find("orbit"), &cc, &o, &r, &e);
+	ok(code == DL_OK, "orbit voltage, supercritical 15 deg: %s", code ? e.msg : "ok");
+	dl_drive_init(&d, &dl_drive_defs[DL_DRIVE_DC], &par, &m, 0, 0, 2, INFINITY, &e);
+	c_in = d.kt * d.kb / d.Ra + d.bm;
+	dl_orbit_opts_default(&oo);
+	oo.c_in = c_in;
+	code = dl_crit_resonance(&m, 0, &Wr, NULL, &e) ||
+	       dl_orbit_peak_torque_opts(&m, &oo, DL_CRIT_ORBIT_W_LO * Wr, DL_CRIT_ORBIT_W_HI * Wr, DL_CRIT_ORBIT_NGRID,
+	                                 &Tpk, &Wpk, &e);
+	/* the same search: equal to rounding */
+	ok(code == DL_OK && fabs(r.crit - d.Ra / d.kt * Tpk) <= 1e-12 * r.crit,
+	   "orbit voltage: V_crit %.12g V = R_a/k_t x peak Tm_req with c_in %.6g N m s/rad (%.12g N m)", r.crit, c_in,
+	   Tpk);
+	ok(r.lo == r.crit && r.hi == r.crit && r.t_horizon == 0, "orbit voltage: lo = hi = V_crit, no horizon");
+	/* V_line: the back-EMF also damps the 2 Omega speed ripple, which takes
+	 * power out of the resonance, so the motor's own orbits need a little
+	 * less (a second-order effect of the ripple): V_line above V_crit, by
+	 * less than 1 % (0.14 % here, docs/drives.md) */
+	ok(isfinite(r.line) && r.line > r.crit && r.line - r.crit < 0.01 * r.crit,
+	   "orbit voltage: quasi-static V_line %.6g V just above V_crit %.6g V (0 < dV < 1 %%)", r.line, r.crit);
+	dl_params_free(&par);
+}
+
 /* ---- options and NaN-free decisions ---- */
 
 static void test_opts(void)
@@ -458,6 +573,8 @@ int main(void)
 	test_classifier();
 	test_bisect();
 	test_bisect_from();
+	test_bisect_reversed();
+	test_orbit_voltage();
 	test_opts();
 	test_resonance();
 	test_run();
