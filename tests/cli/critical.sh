@@ -131,6 +131,58 @@ else
 	echo "# skip: GNU parallel not installed, sweep not tested"
 fi
 
+# --for voltage and torque (lib/critical.h section 6): subcritical 25 deg,
+# whose passage voltage (37 V at 250 s) a 5 s horizon already shows: a
+# passage under the motor comes within 2 s, a capture runs the 5 s.
+S25="-p $P/subcritical.par --set delta0_deg=25 --rtol 1e-7 --atol 1e-10 --t-end 5"
+"$C" --method bisect --for delta0 -p "$P/supercritical.par" $FAST --t-end 10 --tol-deg 3 --dg-multiples 1,2 >"$T_TMP/b3"
+cmp -s "$T_TMP/b" "$T_TMP/b3"
+t_ok $? "--for delta0 is the default: the same bytes"
+"$C" --method bisect --for voltage $S25 --lo 30 --hi 45 --tol 4 >"$T_TMP/v" 2>"$T_TMP/err"
+t_ok $? "bisect --for voltage runs (drive dc implied)"
+grep -q '^# columns: case Dg_multiple V_crit\[V\] method bracket\[V\] lo\[V\] hi\[V\] t_horizon\[s\] omega_r\[rad/s\] runs V_line\[V\] dV\[V\]$' "$T_TMP/v"
+t_ok $? "--for voltage: the columns V_crit lo hi in volts"
+grep -q '^# drive = dc$' "$T_TMP/v" && grep -q '^# voltage = not fixed: the quantity sought' "$T_TMP/v" &&
+	grep -q '^# lo_V = 30$' "$T_TMP/v" && grep -q '^# motor_kt = 22.7$' "$T_TMP/v"
+t_ok $? "--for voltage: the motor in the header, the voltage sought, the bracket in volts"
+awk '!/^#/ && NF { n++; if ($1 != "subcritical" || $4 != "bisect" || !($6 < $3 && $3 < $7) || $5 > 4 || $8 != 5) bad = 1
+	if ($11 != "nan" || $12 != "nan") bad = 1 }
+	/bisect: lo .* V: capture \(.*\); hi .* V passes at t = / { note = 1 }
+	END { exit bad || n != 1 || !note }' "$T_TMP/v"
+t_ok $? "--for voltage: V_crit inside [lo, hi] <= tol, lo captured and hi passing, no V_line on a bisect row"
+"$C" --method orbit --for torque $S25 >"$T_TMP/tq" 2>"$T_TMP/err"
+t_ok $? "orbit --for torque runs"
+grep -q '^# columns: case Dg_multiple T_crit\[N\*m\] method bracket\[N\*m\] lo\[N\*m\] hi\[N\*m\] t_horizon\[s\] omega_r\[rad/s\] runs$' "$T_TMP/tq" &&
+	grep -q '^# torque = not fixed: the quantity sought T0' "$T_TMP/tq"
+t_ok $? "--for torque: the columns T_crit lo hi in N m, the torque sought"
+awk '!/^#/ && NF { n++; if ($4 != "orbit" || $3 != $6 || $3 != $7 || $5 != 0 || !($3 > 31.168)) bad = 1 }
+	/T_crit = peak \+ T_Lc = / { note = 1 } END { exit bad || n != 1 || !note }' "$T_TMP/tq"
+t_ok $? "--for torque, orbit: lo = hi = T_crit, above the seed's 31.168 N m at 25 deg"
+# the torque bisection brackets what the orbit found: a spin-up under a
+# constant torque passes within 5 s when T0 is 10 % above the peak, and is
+# held below 1.05 Omega_r 10 % under it
+Tc=$(awk '!/^#/ && NF { print $3 }' "$T_TMP/tq")
+lo=$(awk -v t="$Tc" 'BEGIN { print 0.9 * t }') hi=$(awk -v t="$Tc" 'BEGIN { print 1.1 * t }')
+"$C" --method bisect --for torque $S25 --lo "$lo" --hi "$hi" --tol 100 >"$T_TMP/tb" 2>"$T_TMP/err"
+t_ok $? "bisect --for torque from 0.9 to 1.1 T_crit (orbit) straddles"
+
+t_run "--for voltage with --method slope: exit 2" 2 "--for voltage: the slope method finds delta0 only" \
+	"$C" --method slope --for voltage -p "$P/subcritical.par"
+t_run "--voltage with --for voltage: exit 2" 2 "--voltage: --for voltage finds the voltage" \
+	"$C" --method bisect --for voltage --voltage 30 -p "$P/subcritical.par"
+t_run "unknown --for: exit 2" 2 "--for volts: use delta0, voltage or torque" \
+	"$C" --method bisect --for volts -p "$P/subcritical.par"
+t_run "--torque with --for torque: exit 2" 2 "--torque: --for torque finds the drive torque" \
+	"$C" --method orbit --for torque --torque 40 -p "$P/subcritical.par"
+t_run "--lo-deg with --for voltage: exit 2" 2 "--lo-deg goes with --for delta0, not --for voltage (use --lo)" \
+	"$C" --method bisect --for voltage --lo-deg 3 -p "$P/subcritical.par"
+t_run "--hi with --for delta0: exit 2" 2 "--hi goes with --for voltage or torque, not --for delta0 (use --hi-deg)" \
+	"$C" --method bisect --hi 3 -p "$P/subcritical.par"
+t_run "--for voltage with --drive pid: exit 2" 2 "--drive pid: --for voltage drives the DC motor" \
+	"$C" --method bisect --for voltage --drive pid -p "$P/subcritical.par"
+t_run "orbit --for voltage with a start: exit 2" 2 "--method orbit finds V_crit or T_crit without a bisection" \
+	"$C" --method orbit --for voltage --guess 30 -p "$P/subcritical.par"
+
 # the figure script draws the assembled table
 if command -v gnuplot >/dev/null 2>&1 && [ -s "$T_TMP/sw/table.txt" ]; then
 	gnuplot -e "in='$T_TMP/sw/table.txt'; out='$T_TMP/fig.png'" "$DL_TOP/plots/critical.gp" 2>"$T_TMP/err" &&
