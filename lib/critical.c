@@ -1282,6 +1282,9 @@ void dl_crit_header(dl_writer *w, const dl_crit_method *m, const dl_crit_opts *o
 	dl_writer_meta_double(w, "steady_window", o->rule.steady);
 	if (o->rule.steady > 0)
 		dl_writer_meta_double(w, "steady_accel", o->rule.steady_accel);
+	if (o->q->id == DL_CRIT_FOR_VOLTAGE)
+		dl_writer_comment(w, "trial voltages are not held to Vmax: V_crit above Vmax means that the motor at its "
+		                  "limit is captured");
 	m->header(w, o, c);
 }
 
