@@ -645,6 +645,7 @@ void dl_crit_opts_for(dl_crit_opts *o, const dl_crit_quantity *q)
 	o->lo = q->lo;
 	o->hi = q->hi;
 	o->tol = q->tol;
+	o->rule.margin = q->id == DL_CRIT_FOR_DELTA0 ? DL_CRIT_MARGIN : DL_CRIT_MARGIN_DRIVE;
 }
 
 const dl_drive_def *dl_crit_drive(const dl_crit_opts *o)

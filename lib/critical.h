@@ -221,6 +221,16 @@ typedef struct dl_crit_quantity {
 #define DL_CRIT_LO_NM 0.0
 #define DL_CRIT_HI_NM 10000.0
 #define DL_CRIT_TOL_NM 1.0
+/* The passage margin of the simulated bisection for voltage and torque:
+ * passage above (1 + 0.15) Omega_r, the top of the orbit method's range
+ * (DL_CRIT_ORBIT_W_HI).  DL_CRIT_MARGIN is too small there: Omega_r, of
+ * the time-averaged linear model, falls with delta0 (370.5 rad/s at 35 deg
+ * supercritical) while the hump of Tm_req stays near 405 rad/s (1.094
+ * Omega_r), so a captured run sits at 389-397 rad/s, above 1.05 Omega_r =
+ * 389.0, and was called a passage (docs/drives.md).  A passing run under
+ * these drives runs off towards the motor/load equilibrium, thousands of
+ * rad/s, so the larger margin costs it nothing. */
+#define DL_CRIT_MARGIN_DRIVE 0.15
 
 extern const dl_crit_quantity dl_crit_quantities[DL_CRIT_NFOR];
 /* NULL when there is none of that name. */
@@ -385,7 +395,8 @@ typedef struct dl_crit_opts {
 } dl_crit_opts;
 
 void dl_crit_opts_default(dl_crit_opts *o);
-/* The quantity q with its default bracket (lo, hi, tol). */
+/* The quantity q with its default bracket (lo, hi, tol) and margin
+ * (DL_CRIT_MARGIN, or DL_CRIT_MARGIN_DRIVE for voltage and torque). */
 void dl_crit_opts_for(dl_crit_opts *o, const dl_crit_quantity *q);
 /* The drive the quantity's runs use: dc for voltage, torque for torque,
  * the run options' own for delta0 (its keys go into the parameters:

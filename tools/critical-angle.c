@@ -76,7 +76,7 @@ typedef struct {
 	double dg[MAX_DG];
 	int ndg;
 	const char *casename;
-	int digits, progress, timings;
+	int digits, progress, timings, margin_given;
 	const char *out;
 } options;
 
@@ -110,7 +110,8 @@ static void usage(FILE *f)
 	        "  --max-steps N           steps allowed between two samples (default 100000)\n"
 	        "classification rule:\n"
 	        "  --omega-r W             resonance speed [rad/s] (default: omega_t/2 of the time-averaged model)\n"
-	        "  --margin F              passage when the mean speed exceeds (1+F) Omega_r (default 0.05)\n"
+	        "  --margin F              passage when the mean speed exceeds (1+F) Omega_r (default 0.05;\n"
+	        "                          --for voltage, torque: 0.15)\n"
 	        "  --window S              running-mean window [s], at most the horizon (default 1)\n"
 	        "  --steady-window S       also call capture when steady below Omega_r for S s (default 0: off)\n"
 	        "  --steady-accel A        steady: |mean acceleration| over S below A [rad/s^2]\n"
@@ -158,7 +159,10 @@ static int bracket_end(options *o, dl_err *e)
 	dl_crit_opts *k = &o->crit;
 	const int deg = o->q->id == DL_CRIT_FOR_DELTA0;
 	double *dst[4] = {&k->lo, &k->hi, &k->tol, &k->guess_deg};
+	double margin = k->rule.margin;
 	dl_crit_opts_for(k, o->q);
+	if (o->margin_given)
+		k->rule.margin = margin;
 	for (int i = 0; i < 4; i++) {
 		if (!o->br_opt[i])
 			continue;
@@ -210,7 +214,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 		o->casename = arg;
 		return 1;
 	case O_OMEGAR: CHECKED(dl_cli_positive("omega-r", arg, &k->omega_r, 1, e));
-	case O_MARGIN: CHECKED(dl_cli_positive("margin", arg, &k->rule.margin, 0, e));
+	case O_MARGIN: o->margin_given = 1; CHECKED(dl_cli_positive("margin", arg, &k->rule.margin, 0, e));
 	case O_WINDOW: CHECKED(dl_cli_positive("window", arg, &k->rule.window, 1, e));
 	case O_SWIN: CHECKED(dl_cli_positive("steady-window", arg, &k->rule.steady, 0, e));
 	case O_SACC: CHECKED(dl_cli_positive("steady-accel", arg, &k->rule.steady_accel, 1, e));
