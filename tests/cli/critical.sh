@@ -143,8 +143,8 @@ t_ok $? "bisect --for voltage runs (drive dc implied)"
 grep -q '^# columns: case Dg_multiple V_crit\[V\] method bracket\[V\] lo\[V\] hi\[V\] t_horizon\[s\] omega_r\[rad/s\] runs V_line\[V\] dV\[V\]$' "$T_TMP/v"
 t_ok $? "--for voltage: the columns V_crit lo hi in volts"
 grep -q '^# drive = dc$' "$T_TMP/v" && grep -q '^# voltage = not fixed: the quantity sought' "$T_TMP/v" &&
-	grep -q '^# lo_V = 30$' "$T_TMP/v" && grep -q '^# motor_kt = 22.7$' "$T_TMP/v"
-t_ok $? "--for voltage: the motor in the header, the voltage sought, the bracket in volts"
+	grep -q '^# lo_V = 30$' "$T_TMP/v" && grep -q '^# motor_kt = 22.7$' "$T_TMP/v" && grep -q '^# margin = 0.15$' "$T_TMP/v"
+t_ok $? "--for voltage: the motor in the header, the voltage sought, the bracket in volts, margin 0.15"
 awk '!/^#/ && NF { n++; if ($1 != "subcritical" || $4 != "bisect" || !($6 < $3 && $3 < $7) || $5 > 4 || $8 != 5) bad = 1
 	if ($11 != "nan" || $12 != "nan") bad = 1 }
 	/bisect: lo .* V: capture \(.*\); hi .* V passes at t = / { note = 1 }
