@@ -105,7 +105,7 @@ static int floquet_modes(const dl_ltv *L, const dl_floquet_opts *fo, dl_drive_mo
 	r->secs_eig = F.secs_eig;
 	if (code == DL_OK && (code = modes_alloc(r, F.n2, e)) == DL_OK)
 		for (int k = 0; k < F.n2; k++)
-			r->mode[k] = (dl_drive_mode){F.lambda[k], cabs(F.mu[k]), F.dominance[k]};
+			r->mode[k] = (dl_drive_ltv_mode){F.lambda[k], cabs(F.mu[k]), F.dominance[k]};
 	dl_floquet_free(&F);
 	return code;
 }
@@ -120,7 +120,7 @@ static int hill_modes(const dl_ltv *L, int H, dl_drive_modes *r, dl_err *e)
 	if (code == DL_OK && (code = modes_alloc(r, R.nphys, e)) == DL_OK)
 		for (int k = 0; k < R.nphys; k++) {
 			double complex lam = R.lambda[R.phys[k]];
-			r->mode[k] = (dl_drive_mode){lam, exp(creal(lam) * T), R.central[R.phys[k]]};
+			r->mode[k] = (dl_drive_ltv_mode){lam, exp(creal(lam) * T), R.central[R.phys[k]]};
 		}
 	dl_hill_free(&R);
 	return code;

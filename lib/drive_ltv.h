@@ -41,15 +41,15 @@ typedef struct dl_drive_modes_opts {
 	dl_floquet_opts fo;      /* Floquet's; fo.nsamp > 0 (the caller's choice per point) */
 } dl_drive_modes_opts;
 
-typedef struct dl_drive_mode {
+typedef struct dl_drive_ltv_mode {
 	double _Complex lambda;  /* exponent [1/s]: Floquet's branch, or Hill's physical one */
 	double abs_mu;           /* |multiplier| over the period; Hill: exp(Re lambda T) */
 	double weight;           /* Floquet's dominance of the mode's harmonic, Hill's central share */
-} dl_drive_mode;
+} dl_drive_ltv_mode;
 
 typedef struct dl_drive_modes {
 	int count;
-	dl_drive_mode *mode;     /* count of them, in the solver's order (by Im, then Re lambda) */
+	dl_drive_ltv_mode *mode;     /* count of them, in the solver's order (by Im, then Re lambda) */
 	double secs_build, secs_integ, secs_eig;  /* wall time: system and Fourier form, integration, eigen */
 } dl_drive_modes;
 
