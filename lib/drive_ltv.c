@@ -68,6 +68,37 @@ out:
 	return code;
 }
 
+double dl_drive_input_damping(const dl_drive *d)
+{
+	return d->def->motor ? d->kt * d->kb / d->Ra + d->bm : 0;
+}
+
+double dl_drive_input_ref(const dl_drive *d, double Tm, double Omega)
+{
+	return d->def->motor ? d->Ra * (Tm + dl_drive_input_damping(d) * Omega) / d->kt : Tm;
+}
+
+int dl_drive_ltv_input(const dl_drive *d, dl_ltv *L, dl_err *e)
+{
+	int n = L->n, code, motor = d->def->id == DL_DRIVE_DC;
+	double B0[DL_LTV_MAXDOF] = {0}, cm = dl_drive_input_damping(d);
+	if (d->def->id != DL_DRIVE_TORQUE && !motor)
+		return dl_err_set(e, DL_EUSAGE, "drive %s: the periodic model takes the input of drive torque or dc",
+		                  d->def->name);
+	if ((code = dl_ltv_set_inputs(L, 1, motor ? "N.m/V" : "1", e)) != DL_OK)
+		return code;
+	B0[0] = motor ? d->kt / d->Ra : 1;  /* the input acts on phi, the first coordinate of every model */
+	dl_ltv_input_const(L, B0);
+	if (motor) {
+		/* C_11 += c_m in every sample and in the mean of the Fourier form */
+		for (int j = 0; L->s && j < L->ns; j++)
+			L->s[(size_t)j * DL_LTV_NENT(n) + DL_LTV_OFF(DL_LTV_C, n)] += cm;
+		if (L->order >= 0)
+			L->cc[DL_LTV_OFF(DL_LTV_C, n)] += cm;
+	}
+	return DL_OK;
+}
+
 void dl_drive_modes_opts_default(dl_drive_modes_opts *o)
 {
 	memset(o, 0, sizeof *o);

@@ -5,6 +5,7 @@
 #ifndef DL_DRIVE_LTV_H
 #define DL_DRIVE_LTV_H
 
+#include "drive.h"
 #include "floquet.h"
 #include "ltv.h"
 #include "model.h"
@@ -25,6 +26,25 @@ extern const char *const dl_drive_about_names[];
  * must be NAN (the orbit finds it).  info may be NULL. */
 int dl_drive_ltv(const dl_model *m, double Omega, double Tm, int about_orbit, int ns, dl_ltv *L,
                  dl_drive_ltv_info *info, dl_err *e);
+
+/* The input of the periodic model (docs/ltv-format.md, docs/smc.md):
+ *     M x'' + C x' + K x = f + B u
+ * for drive d (dl_drive_init'ed on m, so a rotor inertia is in J1):
+ *   torque  u = the torque's deviation from the reference's [N m]:
+ *           B = e_phi (unit 1);
+ *   dc      u = the voltage's deviation from V0 [V], the quasi-static motor
+ *           Tm = (k_t V - k_t k_b dphi) / R_a - b_m dphi (eq. 7.16): its
+ *           back-EMF and friction damping c_m = k_t k_b / R_a + b_m join
+ *           C_11 (eq. 7.19) and B = (k_t / R_a) e_phi (eq. 7.17).
+ * L must be the steady-spin system of dl_drive_ltv (its samples, and its
+ * Fourier form if held).  Other drives: DL_EUSAGE. */
+int dl_drive_ltv_input(const dl_drive *d, dl_ltv *L, dl_err *e);
+/* c_m of the drive (0 but for dc and the motor drives) [N m s/rad]. */
+double dl_drive_input_damping(const dl_drive *d);
+/* The reference input u0 that holds the steady spin at Omega with the
+ * torque Tm on the input: Tm itself (torque), or V0 = R_a (Tm + c_m Omega)
+ * / k_t [V] (a motor). */
+double dl_drive_input_ref(const dl_drive *d, double Tm, double Omega);
 
 /* Natural frequencies at one operating point (natfreq's sweeps): the system
  * above with `samples` samples, kept to Fourier order `order` (-1: all the

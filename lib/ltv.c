@@ -11,6 +11,52 @@
 
 static const char *const blk_name[4] = { "M", "C", "K", "f" };
 
+/* Entries of B per record: n m. */
+static int nb(const dl_ltv *L) { return L->n * L->m; }
+
+/* (Re)allocate the zeroed B arrays of the samples (fourier = 0) or of the
+ * Fourier form (1), when L has inputs and holds that form. */
+static int alloc_input(dl_ltv *L, int fourier, dl_err *e)
+{
+	size_t q = (size_t)nb(L);
+	if (!fourier) {
+		free(L->bs);
+		L->bs = NULL;
+		if (q && L->s && !(L->bs = calloc((size_t)L->ns * q, sizeof *L->bs)))
+			return dl_err_set(e, DL_ENOMEM, "out of memory for the input matrix");
+		return DL_OK;
+	}
+	free(L->bcc);
+	free(L->bcs);
+	L->bcc = L->bcs = NULL;
+	if (q && L->order >= 0 && (!(L->bcc = calloc((size_t)(L->order + 1) * q, sizeof *L->bcc)) ||
+	                           !(L->bcs = calloc((size_t)(L->order + 1) * q, sizeof *L->bcs))))
+		return dl_err_set(e, DL_ENOMEM, "out of memory for the input matrix");
+	return DL_OK;
+}
+
+int dl_ltv_set_inputs(dl_ltv *L, int m, const char *unit, dl_err *e)
+{
+	if (m < 0 || 1 + 2 * (DL_LTV_NENT(L->n) + L->n * m) > DL_MAX_COLS)
+		return dl_err_set(e, DL_EDATA, "%d inputs on %d dofs: want 0..%d (the Fourier form's columns)", m, L->n,
+		                  ((DL_MAX_COLS - 1) / 2 - DL_LTV_NENT(L->n)) / L->n);
+	L->m = m;
+	snprintf(L->unit_b, sizeof L->unit_b, "%s", unit ? unit : "");
+	return alloc_input(L, 0, e) == DL_OK ? alloc_input(L, 1, e) : DL_ENOMEM;
+}
+
+void dl_ltv_input_const(dl_ltv *L, const double *B0)
+{
+	int q = nb(L);
+	for (int j = 0; L->bs && j < L->ns; j++)
+		memcpy(L->bs + (size_t)j * q, B0, q * sizeof *B0);
+	if (L->bcc) {
+		memset(L->bcc, 0, (size_t)(L->order + 1) * q * sizeof *L->bcc);
+		memset(L->bcs, 0, (size_t)(L->order + 1) * q * sizeof *L->bcs);
+		memcpy(L->bcc, B0, q * sizeof *B0);
+	}
+}
+
 int dl_ltv_init(dl_ltv *L, int n, double omega, dl_err *e)
 {
 	memset(L, 0, sizeof *L);
@@ -33,7 +79,7 @@ int dl_ltv_alloc_samples(dl_ltv *L, int ns, dl_err *e)
 	if (!L->s)
 		return dl_err_set(e, DL_ENOMEM, "out of memory for %d samples", ns);
 	L->ns = ns;
-	return DL_OK;
+	return alloc_input(L, 0, e);
 }
 
 int dl_ltv_alloc_fourier(dl_ltv *L, int order, dl_err *e)
@@ -52,7 +98,7 @@ int dl_ltv_alloc_fourier(dl_ltv *L, int order, dl_err *e)
 		return dl_err_set(e, DL_ENOMEM, "out of memory for Fourier order %d", order);
 	}
 	L->order = order;
-	return DL_OK;
+	return alloc_input(L, 1, e);
 }
 
 void dl_ltv_free(dl_ltv *L)
@@ -60,6 +106,9 @@ void dl_ltv_free(dl_ltv *L)
 	free(L->s);
 	free(L->cc);
 	free(L->cs);
+	free(L->bs);
+	free(L->bcc);
+	free(L->bcs);
 	dl_reader_free(L->hdr);
 	memset(L, 0, sizeof *L);
 	L->order = -1;
@@ -86,15 +135,37 @@ void dl_ltv_sample_fourier(dl_ltv *L)
 {
 	int ne = DL_LTV_NENT(L->n);
 	double T = dl_ltv_period(L);
-	for (int j = 0; j < L->ns; j++)
+	for (int j = 0; j < L->ns; j++) {
 		dl_ltv_eval(L, T * j / L->ns, L->s + (size_t)j * ne);
+		if (L->bs)
+			dl_ltv_eval_input(L, T * j / L->ns, L->bs + (size_t)j * nb(L));
+	}
+}
+
+/* One real FFT per entry q < ne of the sample rows src (stride ne) into the
+ * coefficient rows cc, cs up to order. */
+static void transform(dl_fft *f, int ns, int order, const double *src, int ne, double *cc, double *cs)
+{
+	double *x = dl_fft_real(f), *X = dl_fft_cplx(f);
+	for (int q = 0; q < ne; q++) {
+		for (int j = 0; j < ns; j++)
+			x[j] = src[(size_t)j * ne + q];
+		dl_fft_exec(f);
+		/* x_j = X_0/ns + sum_{0<k<ns/2} (2/ns) Re(X_k e^{i k w t_j}) [+ X_{ns/2}/ns (-1)^j] */
+		cc[q] = X[0] / ns;
+		cs[q] = 0;
+		for (int k = 1; k <= order; k++) {
+			double w = (2 * k == ns) ? 1.0 / ns : 2.0 / ns;
+			cc[(size_t)k * ne + q] = w * X[2 * k];
+			cs[(size_t)k * ne + q] = (2 * k == ns) ? 0 : -w * X[2 * k + 1];
+		}
+	}
 }
 
 int dl_ltv_fourier(dl_ltv *L, int order, dl_err *e)
 {
 	int ns = L->ns, ne = DL_LTV_NENT(L->n);
 	dl_fft *f;
-	double *x, *X;
 
 	if (!L->s)
 		return dl_err_set(e, DL_EDATA, "no samples to transform");
@@ -108,39 +179,58 @@ int dl_ltv_fourier(dl_ltv *L, int order, dl_err *e)
 	f = dl_fft_alloc(ns, DL_FFT_FORWARD, 0, e);
 	if (!f)
 		return e ? e->code : DL_ENOMEM;
-	x = dl_fft_real(f);
-	X = dl_fft_cplx(f);
-	for (int q = 0; q < ne; q++) {
-		for (int j = 0; j < ns; j++)
-			x[j] = L->s[(size_t)j * ne + q];
-		dl_fft_exec(f);
-		/* x_j = X_0/ns + sum_{0<k<ns/2} (2/ns) Re(X_k e^{i k w t_j}) [+ X_{ns/2}/ns (-1)^j] */
-		L->cc[q] = X[0] / ns;
-		L->cs[q] = 0;
-		for (int k = 1; k <= order; k++) {
-			double w = (2 * k == ns) ? 1.0 / ns : 2.0 / ns;
-			L->cc[(size_t)k * ne + q] = w * X[2 * k];
-			L->cs[(size_t)k * ne + q] = (2 * k == ns) ? 0 : -w * X[2 * k + 1];
-		}
-	}
+	transform(f, ns, order, L->s, ne, L->cc, L->cs);
+	if (L->m)
+		transform(f, ns, order, L->bs, nb(L), L->bcc, L->bcs);
 	dl_fft_free(f);
 	return DL_OK;
 }
 
-void dl_ltv_eval(const dl_ltv *L, double t, double *out)
+/* The series of ne entries with coefficient rows cc, cs at time t. */
+static void series(const dl_ltv *L, const double *cc, const double *cs, int ne, double t, double *out)
 {
-	int ne = DL_LTV_NENT(L->n);
 	double c1 = cos(L->omega * t), s1 = sin(L->omega * t), ck = 1, sk = 0;
 
-	memcpy(out, L->cc, ne * sizeof *out);
+	memcpy(out, cc, ne * sizeof *out);
 	for (int k = 1; k <= L->order; k++) {
 		double cn = ck * c1 - sk * s1;  /* cos((k-1+1) w t) by angle addition */
 		sk = sk * c1 + ck * s1;
 		ck = cn;
-		const double *a = L->cc + (size_t)k * ne, *b = L->cs + (size_t)k * ne;
+		const double *a = cc + (size_t)k * ne, *b = cs + (size_t)k * ne;
 		for (int q = 0; q < ne; q++)
 			out[q] += a[q] * ck + b[q] * sk;
 	}
+}
+
+void dl_ltv_eval(const dl_ltv *L, double t, double *out)
+{
+	series(L, L->cc, L->cs, DL_LTV_NENT(L->n), t, out);
+}
+
+void dl_ltv_eval_input(const dl_ltv *L, double t, double *B)
+{
+	if (L->m)
+		series(L, L->bcc, L->bcs, nb(L), t, B);
+}
+
+void dl_ltv_recon_error_input(const dl_ltv *L, double *err, double *scale)
+{
+	int q = nb(L);
+	double T = dl_ltv_period(L), *v = q ? malloc(q * sizeof *v) : NULL;
+	*err = *scale = 0;
+	if (!v || !L->bs || !L->bcc) {
+		free(v);
+		return;
+	}
+	for (int j = 0; j < L->ns; j++) {
+		const double *sj = L->bs + (size_t)j * q;
+		dl_ltv_eval_input(L, T * j / L->ns, v);
+		for (int i = 0; i < q; i++) {
+			*err = fmax(*err, fabs(v[i] - sj[i]));
+			*scale = fmax(*scale, fabs(sj[i]));
+		}
+	}
+	free(v);
 }
 
 void dl_ltv_recon_error(const dl_ltv *L, double err[4], double scale[4])
@@ -239,10 +329,16 @@ static void entry_name(char *buf, size_t len, int n, int q, const char *suffix)
 
 static int entry_block(int n, int q) { return q < 3 * n * n ? q / (n * n) : 3; }
 
+/* Column name of input entry q = i m + j: "B_1_2", "Bc_1_2", "Bs_1_2". */
+static void input_name(char *buf, size_t len, int m, int q, const char *suffix)
+{
+	snprintf(buf, len, "B%s_%d_%d", suffix, q / m + 1, q % m + 1);
+}
+
 static int write_columns(dl_writer *w, const dl_ltv *L, int fourier, dl_err *e)
 {
 	int n = L->n, ne = DL_LTV_NENT(n);
-	size_t cap = 64 + (size_t)ne * 2 * 48, len = 0;
+	size_t cap = 64 + (size_t)(ne + nb(L)) * 2 * 48, len = 0;
 	char *spec = malloc(cap), nm[32];
 
 	if (!spec)
@@ -252,6 +348,12 @@ static int write_columns(dl_writer *w, const dl_ltv *L, int fourier, dl_err *e)
 		for (int q = 0; q < ne; q++) {
 			const char *u = L->unit[entry_block(n, q)];
 			entry_name(nm, sizeof nm, n, q, fourier ? (part ? "s" : "c") : "");
+			len += snprintf(spec + len, cap - len, " %s%s%s%s", nm, u[0] ? "[" : "", u, u[0] ? "]" : "");
+		}
+	for (int part = 0; part < (fourier ? 2 : 1); part++)
+		for (int q = 0; q < nb(L); q++) {
+			const char *u = L->unit_b;
+			input_name(nm, sizeof nm, L->m, q, fourier ? (part ? "s" : "c") : "");
 			len += snprintf(spec + len, cap - len, " %s%s%s%s", nm, u[0] ? "[" : "", u, u[0] ? "]" : "");
 		}
 	dl_writer_columns(w, spec);
@@ -266,7 +368,7 @@ int dl_ltv_write(dl_writer *w, const dl_ltv *L, const char *form, dl_err *e)
 
 	if (fourier ? L->order < 0 : !L->s)
 		return dl_err_set(e, DL_EDATA, "no %s form to write", form);
-	row = malloc((1 + 2 * (size_t)ne) * sizeof *row);
+	row = malloc((1 + 2 * (size_t)(ne + nb(L))) * sizeof *row);
 	if (!row)
 		return dl_err_set(e, DL_ENOMEM, "out of memory");
 	dl_writer_meta(w, "ltv", "%s", fourier ? "fourier" : "samples");
@@ -277,22 +379,31 @@ int dl_ltv_write(dl_writer *w, const dl_ltv *L, const char *form, dl_err *e)
 		dl_writer_meta(w, "order", "%d", L->order);
 	else
 		dl_writer_meta(w, "nsamples", "%d", L->ns);
-	dl_writer_meta(w, "layout", "%s", fourier
+	if (L->m)
+		dl_writer_meta(w, "ninputs", "%d", L->m);
+	dl_writer_meta(w, "layout", "%s%s", fourier
 	               ? "k, then cosine then sine coefficients of M, C, K (row-major) and f"
-	               : "t, then M, C, K (row-major) and f");
+	               : "t, then M, C, K (row-major) and f", L->m ? (fourier ? ", then those of B (n x m, row-major)"
+	                                                                    : ", then B (n x m, row-major)") : "");
 	write_columns(w, L, fourier, e);
 	if (fourier) {
 		for (int k = 0; k <= L->order; k++) {
 			row[0] = k;
 			memcpy(row + 1, L->cc + (size_t)k * ne, ne * sizeof *row);
 			memcpy(row + 1 + ne, L->cs + (size_t)k * ne, ne * sizeof *row);
-			dl_writer_row(w, row, 1 + 2 * ne);
+			if (L->m) {
+				memcpy(row + 1 + 2 * ne, L->bcc + (size_t)k * nb(L), nb(L) * sizeof *row);
+				memcpy(row + 1 + 2 * ne + nb(L), L->bcs + (size_t)k * nb(L), nb(L) * sizeof *row);
+			}
+			dl_writer_row(w, row, 1 + 2 * (ne + nb(L)));
 		}
 	} else {
 		for (int j = 0; j < L->ns; j++) {
 			row[0] = T * j / L->ns;
 			memcpy(row + 1, L->s + (size_t)j * ne, ne * sizeof *row);
-			dl_writer_row(w, row, 1 + ne);
+			if (L->m)
+				memcpy(row + 1 + ne, L->bs + (size_t)j * nb(L), nb(L) * sizeof *row);
+			dl_writer_row(w, row, 1 + ne + nb(L));
 		}
 	}
 	free(row);
@@ -315,6 +426,37 @@ static int map_columns(dl_reader *r, int n, int fourier, int *col, dl_err *e)
 				                  dl_reader_name(r), nm, n, fourier ? "fourier" : "samples",
 				                  fourier ? "cosine M, C, K" : "M, C, K");
 			col[part * ne + q] = c;
+		}
+	return DL_OK;
+}
+
+/* The inputs of a stream: m = the count of columns B_1_1, B_1_2, ...
+ * (Bc_1_j in the Fourier form), then every B_i_j (Bc_i_j) is required and
+ * Bs_i_j optional (zero).  bcol[part * n m + q]; m = 0 when there is none. */
+static int map_inputs(dl_reader *r, int n, int fourier, int *m, int **bcol, dl_err *e)
+{
+	char nm[32];
+	int mm = 0;
+	*bcol = NULL;
+	for (;; mm++) {
+		snprintf(nm, sizeof nm, "B%s_1_%d", fourier ? "c" : "", mm + 1);
+		if (dl_reader_find_col(r, nm, NULL) < 0)
+			break;
+	}
+	*m = mm;
+	if (!mm)
+		return DL_OK;
+	if (!(*bcol = malloc(2 * (size_t)n * mm * sizeof **bcol)))
+		return dl_err_set(e, DL_ENOMEM, "out of memory");
+	for (int part = 0; part < (fourier ? 2 : 1); part++)
+		for (int q = 0; q < n * mm; q++) {
+			int c;
+			input_name(nm, sizeof nm, mm, q, fourier ? (part ? "s" : "c") : "");
+			c = dl_reader_find_col(r, nm, NULL);
+			if (c < 0 && part == 0)
+				return dl_err_set(e, DL_EDATA, "%s: no column '%s' (a stream with B_1_1..B_1_%d has %d inputs: every "
+				                  "B_i_j of the %d x %d matrix is needed)", dl_reader_name(r), nm, mm, mm, n, mm);
+			(*bcol)[part * n * mm + q] = c;
 		}
 	return DL_OK;
 }
@@ -364,7 +506,7 @@ int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e)
 	const char *form, *name;
 	double nd, omega, *v = NULL;
 	long nd_l, nrows = 0, *line = NULL;
-	int st, n, ne, nc, fourier, *col = NULL;
+	int st, n, ne, nc, fourier, m = 0, *col = NULL, *bcol = NULL;
 
 	memset(L, 0, sizeof *L);
 	L->order = -1;
@@ -402,9 +544,13 @@ int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e)
 		st = dl_err_set(e, DL_ENOMEM, "out of memory");
 		goto fail;
 	}
-	if ((st = map_columns(r, n, fourier, col, e)) != DL_OK)
+	if ((st = map_columns(r, n, fourier, col, e)) != DL_OK || (st = map_inputs(r, n, fourier, &m, &bcol, e)) != DL_OK)
 		goto fail;
 	units_from(L, r, col);
+	if (m && (st = dl_ltv_set_inputs(L, m, dl_reader_unit(r, bcol[0]), e)) != DL_OK) {
+		dl_err_prefix(e, "%s", name);
+		goto fail;
+	}
 	if ((st = read_all(r, &v, &line, &nrows, e)) != DL_OK)
 		goto fail;
 	if (nrows < (fourier ? 1 : 2)) {
@@ -436,6 +582,15 @@ int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e)
 					goto fail;
 				}
 			}
+			for (int q = 0; q < n * m; q++) {
+				L->bcc[k * n * m + q] = row[bcol[q]];
+				L->bcs[k * n * m + q] = bcol[n * m + q] >= 0 ? row[bcol[n * m + q]] : 0;
+				if (k == 0 && L->bcs[q] != 0) {
+					st = dl_err_set(e, DL_EDATA, "%s:%ld: sine coefficient %s of harmonic 0 is %.17g, must be 0",
+					                name, line[k], dl_reader_col(r, bcol[n * m + q]), L->bcs[q]);
+					goto fail;
+				}
+			}
 		}
 	} else {
 		int tc = dl_reader_find_col(r, "t", e);
@@ -457,24 +612,24 @@ int dl_ltv_read(const char *path, dl_ltv *L, dl_err *e)
 			}
 			for (int q = 0; q < ne; q++)
 				L->s[j * ne + q] = col[q] >= 0 ? row[col[q]] : 0;
+			for (int q = 0; q < n * m; q++)
+				L->bs[j * n * m + q] = row[bcol[q]];
 		}
 		if ((st = dl_ltv_fourier(L, -1, e)) != DL_OK)
 			goto fail;
 	}
 	free(col);
+	free(bcol);
 	free(v);
 	free(line);
 	L->hdr = r;   /* keep the header and column names */
 	return DL_OK;
 fail:
 	free(col);
+	free(bcol);
 	free(v);
 	free(line);
 	dl_reader_free(r);
-	free(L->s);
-	free(L->cc);
-	free(L->cs);
-	memset(L, 0, sizeof *L);
-	L->order = -1;
+	dl_ltv_free(L);
 	return st;
 }

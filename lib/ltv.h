@@ -42,6 +42,15 @@ typedef struct dl_ltv {
 	int order;           /* Fourier order N (-1: no Fourier form held) */
 	double *cc, *cs;     /* (N+1) x nent cosine and sine coefficients; cs row 0 is 0 */
 	char unit[4][24];    /* units of the M, C, K, f entries (may be "") */
+	/* The input matrix B(t), n x m (docs/ltv-format.md, columns B_i_j):
+	 *     M x'' + C x' + K x = f + B u.
+	 * m = 0: none (the stream had no B columns).  Held apart from the
+	 * entry vector (whose layout hill.c and floquet.c index), with the same
+	 * forms: bs ns x nb samples, bcc / bcs (N+1) x nb coefficients, nb = n m,
+	 * each row B row-major, B(i, j) = v[i*m + j]. */
+	int m;
+	double *bs, *bcc, *bcs;
+	char unit_b[24];
 	dl_reader *hdr;      /* the stream it was read from (header, names); NULL if built */
 } dl_ltv;
 
@@ -54,6 +63,17 @@ int dl_ltv_alloc_samples(dl_ltv *L, int ns, dl_err *e);
 int dl_ltv_alloc_fourier(dl_ltv *L, int order, dl_err *e);
 void dl_ltv_free(dl_ltv *L);
 void dl_ltv_set_units(dl_ltv *L, const char *uM, const char *uC, const char *uK, const char *uf);
+
+/* Declare m >= 0 inputs (before or after the allocations above: the B
+ * arrays of every form already held are (re)allocated, zeroed). */
+int dl_ltv_set_inputs(dl_ltv *L, int m, const char *unit, dl_err *e);
+/* B(t) = B0 constant (n x m row-major) in every form held. */
+void dl_ltv_input_const(dl_ltv *L, const double *B0);
+/* B(t) (n x m row-major, caller's array) from the Fourier form. */
+void dl_ltv_eval_input(const dl_ltv *L, double t, double *B);
+/* Reconstruction error of B's truncation, as dl_ltv_recon_error (0 when
+ * m = 0). */
+void dl_ltv_recon_error_input(const dl_ltv *L, double *err, double *scale);
 
 /* Fill the samples (already allocated) from fn(t, M, C, K, f, user), each
  * matrix row-major.  Times t_j = j T / ns computed, never accumulated. */

@@ -6,7 +6,8 @@
  *
  * The maths (the seed's eqs. 4.8-4.13, docs/ltv-format.md)
  *   X(t) = Xc_0 + sum_{k=1..N} (Xc_k cos k w t + Xs_k sin k w t)
- * for every entry X of M, C, K, f, from the ns samples by one FFTW real
+ * for every entry X of M, C, K, f (and of the input matrix B when the
+ * stream has one: columns B_i_j, carried through as Bc_i_j, Bs_i_j), from the ns samples by one FFTW real
  * transform per entry: Xc_0 = X^_0/ns, Xc_k = 2 Re X^_k/ns,
  * Xs_k = -2 Im X^_k/ns (X^_{ns/2}/ns, cosine only, at k = ns/2).  Exact for
  * trigonometric polynomials of degree <= N < ns/2.  The reconstruction
@@ -15,7 +16,7 @@
  * recon_rel_max) and, with --verbose, to stderr.
  *
  * Output: the "fourier" form, one record per harmonic k = 0..N:
- *   k  Mc_i_j Cc_i_j Kc_i_j fc_i  Ms_i_j Cs_i_j Ks_i_j fs_i
+ *   k  Mc_i_j Cc_i_j Kc_i_j fc_i  Ms_i_j Cs_i_j Ks_i_j fs_i  [Bc_i_j Bs_i_j]
  * (entries row-major, units those of the input's columns).
  *
  * Example
@@ -125,6 +126,18 @@ int main(int argc, char **argv)
 		if (o.verbose)
 			fprintf(stderr, "%s: order %d: %s: max |error| %.3e (%.3e of max |%s| = %.6g)\n", dl_prog(), L.order, blk[b],
 			        err[b], rel, blk[b], scale[b]);
+	}
+	if (L.m) {
+		/* the input matrix B (docs/ltv-format.md): carried through, its error too */
+		double eb, sb, rel;
+		dl_ltv_recon_error_input(&L, &eb, &sb);
+		rel = sb > 0 ? eb / sb : 0;
+		dl_writer_meta_double(w, "recon_abs_B", eb);
+		dl_writer_meta_double(w, "recon_rel_B", rel);
+		if (rel > relmax)
+			relmax = rel;
+		if (o.verbose)
+			fprintf(stderr, "%s: order %d: B: max |error| %.3e (%.3e of max |B| = %.6g)\n", dl_prog(), L.order, eb, rel, sb);
 	}
 	dl_writer_meta_double(w, "recon_rel_max", relmax);
 	code = dl_ltv_write(w, &L, "fourier", &e);

@@ -17,6 +17,11 @@
  *             exact Jacobians of the model's residual (lib/model.h):
  *             M = dr/dqdd, C = dr/dqd, K = dr/dq, f = -r(q0).
  *             Base frequency omega = 2 Omega, period T = pi / Omega.
+ *             --drive torque|dc adds the input: M x'' + C x' + K x = f + B u,
+ *             B = e_phi for the torque's deviation u, or for the motor's
+ *             voltage deviation B = (k_t/R_a) e_phi with the back-EMF
+ *             damping k_t k_b/R_a + b_m in C_11 (seed eqs. 7.17, 7.19);
+ *             header input_ref = the reference input (torque or V0).
  *
  * Output: the "samples" form of docs/ltv-format.md, N records (default 64)
  * at t_j = j T / N, j = 0..N-1:
@@ -48,6 +53,7 @@ typedef struct {
 	int mathieu;             /* --model mathieu */
 	int orbit;               /* --about orbit: linearise about the periodic orbit */
 	int samples, digits;
+	const dl_drive_def *drive;  /* --drive torque|dc: the input matrix B; NULL: none */
 	const char *out;
 } options;
 
@@ -64,6 +70,9 @@ static void usage(FILE *f)
 	        "  --about steady|orbit    driveline: linearise about the steady spin q0 = (Omega t, delta0, phi0)\n"
 	        "                          (default, the seed's) or about the exact periodic orbit at mean speed\n"
 	        "                          Omega, whose sustaining torque is found too (no --torque)\n"
+	        "  --drive torque|dc       driveline: write the input matrix B (columns B_i_j): torque, B = e_phi;\n"
+	        "                          dc, the motor's voltage (keys motor_*), B = k_t/R_a e_phi and its\n"
+	        "                          damping k_t k_b/R_a + b_m in C_11 (default: no input)\n"
 	        "  --samples N             records per period (default 64, >= 2)\n"
 	        "  --digits N              significant digits (default 17: round trip)\n"
 	        "  -o, --output FILE       write FILE (atomically) instead of stdout\n"
@@ -72,7 +81,7 @@ static void usage(FILE *f)
 	        "Example: linearize --model mathieu --set a=1 --set q=0.5 | fourier-approx --order 4 | floquet\n");
 }
 
-enum { O_OMEGA = 256, O_TORQUE, O_SAMPLES, O_DIGITS, O_ABOUT };
+enum { O_OMEGA = 256, O_TORQUE, O_SAMPLES, O_DIGITS, O_ABOUT, O_DRIVE };
 
 static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
@@ -86,6 +95,12 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 	case O_SAMPLES: return dl_cli_int("samples", arg, 2, 1 << 20, &o->samples, e) == 0 ? 1 : -1;
 	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
 	case O_ABOUT: return dl_cli_choice("about", arg, dl_drive_about_names, &o->orbit, e) == 0 ? 1 : -1;
+	case O_DRIVE:
+		if (!(o->drive = dl_drive_find(arg)) ||
+		    (o->drive->id != DL_DRIVE_TORQUE && o->drive->id != DL_DRIVE_DC))
+			return dl_err_set(e, DL_EUSAGE, "--drive %s: want torque or dc (the input of the periodic model)", arg), -1;
+		o->setup.drive = o->drive;
+		return 1;
 	case 'o': o->out = arg; return 1;
 	case DL_OPT_END:
 		if (!o->setup.model)
@@ -97,6 +112,10 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 			return dl_err_set(e, DL_EUSAGE, "--model %s: unknown model (mathieu, 2dof, 3dof)", o->setup.model), -1;
 		if (!o->mathieu && !o->have_omega)
 			return dl_err_set(e, DL_EUSAGE, "--model %s needs --omega RAD_S (the steady input speed)", o->setup.model), -1;
+		if (o->mathieu && o->drive)
+			return dl_err_set(e, DL_EUSAGE, "--drive is for the driveline models, not mathieu"), -1;
+		if (o->orbit && o->drive && o->drive->id == DL_DRIVE_DC)
+			return dl_err_set(e, DL_EUSAGE, "--drive dc linearises about the steady spin only (not --about orbit)"), -1;
 		if (o->orbit && o->have_torque)
 			return dl_err_set(e, DL_EUSAGE, "--about orbit finds the torque, it is not given (drop --torque)"), -1;
 		return 1;
@@ -106,7 +125,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 
 static const struct option longopts[] = {
 	DL_SETUP_LONGOPTS, {"omega", 1, 0, O_OMEGA}, {"torque", 1, 0, O_TORQUE}, {"samples", 1, 0, O_SAMPLES},
-	{"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'}, {"about", 1, 0, O_ABOUT}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
+	{"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'}, {"about", 1, 0, O_ABOUT}, {"drive", 1, 0, O_DRIVE}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 static const dl_cli_def cli = {"p:s:o:", longopts, usage, 0, 0, NULL, NULL};
 
 /* The output, opened once the system is built: a failure before leaves
@@ -159,12 +178,16 @@ static int driveline(const options *o, dl_ltv *L, dl_writer **wp, dl_err *e)
 	dl_params p;
 	dl_model m;
 	dl_drive_ltv_info d;
+	dl_drive dr;
 	int code;
 
 	if ((code = dl_setup_model(&o->setup, &p, &m, e)) != DL_OK)
 		return code;
+	/* the drive first: a motor's rotor inertia joins J1 */
+	if (o->drive && (code = dl_drive_init(&dr, o->drive, &p, &m, 0, 0, 0, INFINITY, e)) != DL_OK)
+		goto out;
 	if ((code = dl_drive_ltv(&m, o->omega, o->have_torque ? o->torque : NAN, o->orbit, o->samples, L, &d, e)) !=
-	    DL_OK || (code = open_out(o, wp, e)) != DL_OK)
+	    DL_OK || (o->drive && (code = dl_drive_ltv_input(&dr, L, e)) != DL_OK) || (code = open_out(o, wp, e)) != DL_OK)
 		goto out;
 	w = *wp;
 	dl_setup_write_header(w, &p, &m);
@@ -183,6 +206,13 @@ static int driveline(const options *o, dl_ltv *L, dl_writer **wp, dl_err *e)
 		for (int i = 0; i < m.def->ndof; i++)
 			snprintf(coords + strlen(coords), sizeof coords - strlen(coords), "%s%s", i ? " " : "", m.def->coord[i]);
 		dl_writer_meta(w, "coordinates", "%s", coords);
+	}
+	if (o->drive) {
+		dl_writer_meta(w, "drive", "%s", o->drive->name);
+		dl_writer_meta(w, "input", "%s", o->drive->id == DL_DRIVE_DC ? "Va - V0 [V]: the motor voltage's deviation"
+		                                                            : "Tm - torque [N m]: the torque's deviation");
+		dl_writer_meta_double(w, "input_ref", dl_drive_input_ref(&dr, d.Tm, o->omega));
+		dl_writer_meta_double(w, "input_damping", dl_drive_input_damping(&dr));
 	}
 	dl_writer_meta(w, "fixed_multipliers", "1");   /* rigid-body rotation of the free input shaft */
 out:
