@@ -7,10 +7,12 @@
 #define INF INFINITY
 
 const dl_drive_def dl_drive_defs[DL_NDRIVES] = {
-	{DL_DRIVE_TORQUE, "torque", "constant torque (--torque, --accel)", 0, 0, "N*m"},
-	{DL_DRIVE_DC, "dc", "DC motor at a constant supply voltage (--voltage)", 1, 0, "V"},
-	{DL_DRIVE_PID, "pid", "PID I/II on the speed error, torque out", 0, 1, "N*m"},
-	{DL_DRIVE_PID_DC, "pid-dc", "PID I/II on the speed error, motor voltage out", 1, 1, "V"},
+	{DL_DRIVE_TORQUE, "torque", "constant torque (--torque, --accel)", 0, 0, "N*m", 0},
+	{DL_DRIVE_DC, "dc", "DC motor at a constant supply voltage (--voltage)", 1, 0, "V", 0},
+	{DL_DRIVE_PID, "pid", "PID I/II on the speed error, torque out", 0, 1, "N*m", 0},
+	{DL_DRIVE_PID_DC, "pid-dc", "PID I/II on the speed error, motor voltage out", 1, 1, "V", 0},
+	{DL_DRIVE_SMC, "smc", "sliding mode / LQR of smc-design (--design), torque out", 0, 0, "N*m", 1},
+	{DL_DRIVE_SMC_DC, "smc-dc", "sliding mode / LQR of smc-design (--design), motor voltage out", 1, 0, "V", 1},
 };
 
 const dl_drive_def *dl_drive_find(const char *name)
@@ -21,7 +23,7 @@ const dl_drive_def *dl_drive_find(const char *name)
 	return NULL;
 }
 
-const char *dl_drive_names(void) { return "torque, dc, pid, pid-dc"; }
+const char *dl_drive_names(void) { return "torque, dc, pid, pid-dc, smc, smc-dc"; }
 
 /* Seed Table 7.1 as docs/model.md reads it.  As printed k_t / k_b = 1000:
  * in SI a motor has k_t = k_b, so this motor delivers 1000 times the
@@ -91,7 +93,7 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 	d->V = V;
 	d->ref_accel = ref_accel;
 	d->ref_max = ref_max;
-	d->x = (dl_drive_layout){0, -1, -1, -1, -1};
+	d->x = (dl_drive_layout){0, -1, -1, -1, -1, -1};
 	if (def->motor) {
 		d->kt = dl_params_get(p, "motor_kt");
 		d->kb = dl_params_get(p, "motor_kb");
@@ -143,12 +145,48 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 		if (d->Ki2 != 0)
 			d->x.i2 = d->x.nx++;
 	}
+	if (def->smc) {
+		d->ndof = m->def->ndof;
+		memcpy(d->free, m->def->free, sizeof d->free);
+		d->delta0 = m->p.delta0;
+		d->delta0_rate = m->p.delta0_rate;
+		d->twist0 = m->p.twist0;
+		d->Dg = m->p.Dg;
+		d->TLc = m->p.TLc;
+		d->J = dl_model_rigid_inertia(m);  /* with J_m */
+		d->cm = def->motor ? d->kt * d->kb / d->Ra + d->bm : 0;
+		d->x.dh = d->x.nx++;
+	}
 	if (def->id != DL_DRIVE_TORQUE && !(ref_accel >= 0))
 		return dl_err_set(e, DL_EUSAGE, "--ref-accel %g: must be >= 0", ref_accel);
 	return DL_OK;
 }
 
 static double omega_ref(const dl_drive *d, double t) { return fmin(d->ref_accel * t, d->ref_max); }
+
+/* phi_ref = int_0^t Omega_ref and Omega_ref' */
+static double phi_ref(const dl_drive *d, double t)
+{
+	double a = d->ref_accel, th = a > 0 ? d->ref_max / a : INF;  /* the ramp ends at th */
+	return t <= th ? 0.5 * a * t * t : 0.5 * a * th * th + d->ref_max * (t - th);
+}
+static double accel_ref(const dl_drive *d, double t) { return d->ref_accel * t < d->ref_max ? d->ref_accel : 0; }
+
+int dl_drive_set_law(dl_drive *d, const dl_smc_law *law, const char *name, dl_err *e)
+{
+	const char *want = d->def->motor ? "dc" : "torque";
+	if (!d->def->smc)
+		return dl_err_set(e, DL_EUSAGE, "--design goes with --drive smc or smc-dc, not --drive %s", d->def->name);
+	if (law->n != d->ndof)
+		return dl_err_set(e, DL_EDATA, "%s: a design for %d dofs (model %s), this run's model has %d", name, law->n,
+		                  law->model, d->ndof);
+	if (strcmp(law->drive, want) != 0)
+		return dl_err_set(e, DL_EDATA, "%s: designed for the input of drive '%s', --drive %s needs a design made "
+		                  "with linearize --drive %s", name, law->drive, d->def->name, want);
+	d->law = *law;
+	d->have_law = 1;
+	return DL_OK;
+}
 
 void dl_drive_x0(const dl_drive *d, const dl_model *m, const double *qd, double *x)
 {
@@ -159,6 +197,8 @@ void dl_drive_x0(const dl_drive *d, const dl_model *m, const double *qd, double 
 		x[d->x.i2] = 0;
 	if (d->x.d1 >= 0)
 		x[d->x.d1] = omega_ref(d, 0) - qd[0];  /* filter at rest on e1(0): no derivative kick */
+	if (d->x.dh >= 0)
+		x[d->x.dh] = d->law.delta_hat0;
 	if (d->x.ia >= 0) {
 		/* quasi-static current at the start: for constant V, (V - kb dphi)/Ra */
 		double V = d->def->id == DL_DRIVE_DC ? d->V : 0;
@@ -188,6 +228,42 @@ static void pid_eval(const dl_drive *d, double t, const double *z, const double 
 	s->gI = d->Ki * s->e1 + d->Ki2 * s->e2;
 }
 
+/* The sliding-mode law's signals at one instant. */
+typedef struct {
+	double s, eta, k;   /* s = S x, the adaptive bound, the switching gain */
+	double eps;         /* the layer's half-width eps k / sigma */
+	double u;           /* -S A x - k sat(s/eps), sat taken as s/eps (the layer's formula) or held by mode */
+	double u0;          /* the reference's input: torque [N m] or V0 [V] */
+} smc_sig;
+
+static void smc_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const double *z, const double *zd,
+                     const double *x, smc_sig *g)
+{
+	const dl_smc_law *L = &d->law;
+	double X[2 * DL_LTV_MAXDOF], W = omega_ref(d, t), lin = 0, sat;
+	int n = d->ndof;
+	for (int i = 0; i < n; i++) {
+		int c = d->free[i];
+		double q0 = c == DL_Z_PHI ? phi_ref(d, t) : c == DL_Z_DELTA ? d->delta0 + d->delta0_rate * t : d->twist0;
+		double v0 = c == DL_Z_PHI ? W : c == DL_Z_DELTA ? d->delta0_rate : 0;
+		X[i] = z[c] - q0;
+		X[n + i] = zd[c] - v0;
+	}
+	g->s = 0;
+	for (int j = 0; j < 2 * n; j++) {
+		g->s += L->S[j] * X[j];
+		lin += L->SA[j] * X[j];
+	}
+	g->eta = (L->alpha1 + L->alpha2 * x[d->x.dh]) / L->L;
+	g->k = g->eta + L->sigma;
+	g->eps = L->eps * g->k / L->sigma;  /* the layer's gain k / eps(t) = sigma / eps: fixed */
+	sat = mode->layer ? mode->layer : g->s / g->eps;
+	g->u = -lin - g->k * sat;
+	g->u0 = d->Dg * W - d->TLc + d->J * accel_ref(d, t);
+	if (d->def->motor)
+		g->u0 = d->Ra * (g->u0 + d->cm * W) / d->kt;
+}
+
 /* The output limit in the units of u: Tmax (pid), Vmax / Ka (pid-dc). */
 static double u_limit(const dl_drive *d)
 {
@@ -206,7 +282,20 @@ void dl_drive_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const
 	}
 	o->Omega_ref = omega_ref(d, t);
 	o->err = o->Omega_ref - dphi;
-	if (d->def->pid) {
+	if (d->def->smc) {
+		smc_sig g;
+		smc_eval(d, mode, t, z, zd, x, &g);
+		o->s = g.s;
+		o->eta = g.eta;
+		o->u = g.u0 + g.u;
+		if (xdot)  /* the bound grows outside the layer, frozen while the voltage is held at a limit */
+			xdot[d->x.dh] = mode->layer && !mode->sat ? d->law.gamma * (fabs(g.s) - g.eps) : 0;
+		if (!d->def->motor) {
+			o->Tm = o->u;
+			return;
+		}
+		o->Va = mode->sat ? mode->sat * d->Vmax : o->u;
+	} else if (d->def->pid) {
 		pid_sig s;
 		double out;
 		pid_eval(d, t, z, zd, x, &s);
@@ -243,6 +332,8 @@ void dl_drive_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const
 
 int dl_drive_nroots(const dl_drive *d)
 {
+	if (d->def->smc)
+		return d->def->motor ? 4 : 2;
 	return d->def->pid && isfinite(u_limit(d)) ? 3 : 0;
 }
 
@@ -251,6 +342,21 @@ void dl_drive_roots(const dl_drive *d, const dl_drive_mode *mode, double t, cons
 {
 	pid_sig s;
 	double lim = u_limit(d);
+	if (d->def->smc) {
+		/* the layer's edges and the voltage limits, from the law's in-layer formula:
+		 * held modes would make them constants */
+		const dl_drive_mode in = {0, 0, 0};
+		smc_sig q;
+		smc_eval(d, &in, t, z, zd, x, &q);
+		g[0] = q.s - q.eps;
+		g[1] = q.s + q.eps;
+		if (d->def->motor) {
+			smc_eval(d, mode ? mode : &in, t, z, zd, x, &q);
+			g[2] = q.u0 + q.u - d->Vmax;
+			g[3] = q.u0 + q.u + d->Vmax;
+		}
+		return;
+	}
 	pid_eval(d, t, z, zd, x, &s);
 	g[0] = s.u - lim;
 	g[1] = s.u + lim;
@@ -259,23 +365,40 @@ void dl_drive_roots(const dl_drive *d, const dl_drive_mode *mode, double t, cons
 	g[2] = mode && mode->sat ? s.gI : 1;
 }
 
+/* Which side of the band gneg <= 0 <= ... : +1 above (g_hi = value - hi >
+ * 0), -1 below (g_lo = value + lo < 0), 0 within.  At a switch g is zero
+ * to rounding: the crossing direction decides. */
+static int band(double g_hi, double g_lo, int dir_hi, int dir_lo)
+{
+	if (dir_hi)
+		return dir_hi > 0 ? 1 : 0;
+	if (dir_lo)
+		return dir_lo < 0 ? -1 : 0;
+	return g_hi > 0 ? 1 : g_lo < 0 ? -1 : 0;
+}
+
 void dl_drive_mode_at(const dl_drive *d, double t, const double *z, const double *zd, const double *x,
                       const int *dir, dl_drive_mode *mode)
 {
 	double g[3];
 	int sgnI;
-	const dl_drive_mode saturated = {1, 0};  /* so that g[2] is the integrals' push */
-	mode->sat = mode->clamp = 0;
+	const dl_drive_mode saturated = {1, 0, 0};  /* so that g[2] is the integrals' push */
+	mode->sat = mode->clamp = mode->layer = 0;
 	if (dl_drive_nroots(d) == 0)
 		return;
+	if (d->def->smc) {
+		double h[4];
+		dl_drive_roots(d, NULL, t, z, zd, x, h);
+		mode->layer = band(h[0], h[1], dir ? dir[0] : 0, dir ? dir[1] : 0);
+		if (d->def->motor) {
+			const dl_drive_mode lay = {0, 0, mode->layer};
+			dl_drive_roots(d, &lay, t, z, zd, x, h);
+			mode->sat = band(h[2], h[3], dir ? dir[2] : 0, dir ? dir[3] : 0);
+		}
+		return;
+	}
 	dl_drive_roots(d, &saturated, t, z, zd, x, g);
-	/* at a switch g is zero to rounding: the crossing direction decides */
-	if (dir && dir[0])
-		mode->sat = dir[0] > 0 ? 1 : 0;
-	else if (dir && dir[1])
-		mode->sat = dir[1] < 0 ? -1 : 0;
-	else
-		mode->sat = g[0] > 0 ? 1 : g[1] < 0 ? -1 : 0;
+	mode->sat = band(g[0], g[1], dir ? dir[0] : 0, dir ? dir[1] : 0);
 	sgnI = dir && dir[2] ? dir[2] : (g[2] > 0) - (g[2] < 0);
 	mode->clamp = mode->sat != 0 && mode->sat * sgnI > 0;
 }
@@ -301,6 +424,21 @@ void dl_drive_header(dl_writer *w, const dl_drive *d)
 	}
 	dl_writer_meta_double(w, "ref_accel", d->ref_accel);
 	dl_writer_meta_double(w, "ref_max", d->ref_max);
+	if (d->def->smc) {
+		const dl_smc_law *L = &d->law;
+		dl_writer_meta_double(w, "smc.design_Omega", L->Omega);
+		dl_writer_meta_double(w, "smc.alpha1", L->alpha1);
+		dl_writer_meta_double(w, "smc.alpha2", L->alpha2);
+		dl_writer_meta_double(w, "smc.L", L->L);
+		dl_writer_meta_double(w, "smc.sigma", L->sigma);
+		dl_writer_meta_double(w, "smc.eps", L->eps);
+		dl_writer_meta_double(w, "smc.gamma", L->gamma);
+		dl_writer_meta_double(w, "smc.delta_hat0", L->delta_hat0);
+		dl_writer_meta(w, "smc.law", "%s", d->def->motor
+		               ? "V = sat(V0 + u, Vmax), V0 = Ra (u0 + c_m Omega_ref)/kt, u = -S A x - k sat(s/eps)"
+		               : "Tm = u0 + u, u0 = Dg Omega_ref - T_Lc + J_rigid Omega_ref', u = -S A x - k sat(s/eps)");
+		return;
+	}
 	if (!d->def->pid)
 		return;
 	dl_writer_meta_double(w, "Kp", d->Kp);

@@ -5,6 +5,8 @@
  *   dc       DC motor at a constant supply voltage V (seed ch. 7.2)     i_a when L_a > 0
  *   pid      PID I / II on the speed error, torque out (eqs. 6.1, 6.2)  integrals, D filter
  *   pid-dc   the same PID acting on the motor voltage (eqs. 7.7-7.15)  the above, i_a
+ *   smc      sliding mode / LQR of smc-design, torque out (ch. 5, 6.3)  the adaptive bound
+ *   smc-dc   the same on the motor voltage, |V| <= Vmax (ch. 7.5)       the adaptive bound, i_a
  *
  * The motor (Table 7.1, model.md section 4):
  *   L_a di/dt = V - R_a i - k_b dphi,   Tm = k_t i - b_m dphi     (eq. 7.1, 7.5)
@@ -30,6 +32,26 @@
  * by the integrator's root finding; between two switches the right-hand side
  * is smooth (the mode is held fixed, lib/sim.c re-initialises at a switch).
  *
+ * The sliding-mode drives (docs/smc.md) apply the design file of
+ * smc-design (lib/smc_ltv.h dl_smc_law, --design FILE) to the deviation
+ * from the reference motion q0(t) = (phi_ref(t), delta0(t), twist0),
+ * phi_ref = int Omega_ref dt, q0' = (Omega_ref, delta0_rate, 0):
+ *   x = (q - q0, q' - q0'),  s = S x,  k = (alpha1 + alpha2 dhat) / L + sigma,
+ *   u = -S A x - k sat(s / eps_k),  dhat' = gamma max(|s| - eps_k, 0),
+ *   eps_k = eps k / sigma
+ * (the layer widens with the gain, Slotine's balance: inside it the law is
+ * the linear u = -S A x - (sigma / eps) s whatever k, the closed loop
+ * smc-design checks by Floquet; a fixed width would make the layer's gain
+ * k / eps, here up to 1e5 1/s, the stiffest mode of the run)
+ * (the adaptive bound dhat is a state, frozen while the voltage is
+ * saturated: anti-windup).  The input is the reference's own plus u:
+ *   smc     Tm = u0 + u,  u0 = Dg Omega_ref - T_Lc + J_rigid Omega_ref'
+ *           (the torque that carries the rigid line along the reference);
+ *   smc-dc  V = sat(V0 + u, Vmax),  V0 = R_a (u0 + c_m Omega_ref) / k_t,
+ *           c_m = k_t k_b / R_a + b_m, then the motor as dc.
+ * The layer's edges s = +-eps and the limits V0 + u = +-Vmax are switching
+ * surfaces (root finding, as the PID's saturation).
+ *
  * Default gains (the seed gives none), from the rigid driveline at delta0 =
  * 0: J w' = g u - c w with g = 1, c = Dg (pid) or g = Ka k_t/R_a, c = Dg +
  * k_t k_b / R_a + b_m (pid-dc), J = J_rigid (+ J_m).  A PI placing both
@@ -45,9 +67,10 @@
 #include "err.h"
 #include "model.h"
 #include "params.h"
+#include "smc_ltv.h"
 #include "stream.h"
 
-enum { DL_DRIVE_TORQUE, DL_DRIVE_DC, DL_DRIVE_PID, DL_DRIVE_PID_DC, DL_NDRIVES };
+enum { DL_DRIVE_TORQUE, DL_DRIVE_DC, DL_DRIVE_PID, DL_DRIVE_PID_DC, DL_DRIVE_SMC, DL_DRIVE_SMC_DC, DL_NDRIVES };
 
 typedef struct dl_drive_def {
 	int id;               /* DL_DRIVE_* */
@@ -55,11 +78,12 @@ typedef struct dl_drive_def {
 	const char *doc;
 	int motor, pid;       /* which parameter tables it takes */
 	const char *u_unit;   /* unit of its output u */
+	int smc;              /* a sliding-mode drive: needs a design (--design) */
 } dl_drive_def;
 
 extern const dl_drive_def dl_drive_defs[DL_NDRIVES];
 const dl_drive_def *dl_drive_find(const char *name);
-/* "torque, dc, pid, pid-dc" */
+/* "torque, dc, pid, pid-dc, smc, smc-dc" */
 const char *dl_drive_names(void);
 
 /* Parameter tables: the motor's and the controller's keys. */
@@ -71,7 +95,7 @@ const dl_drive_def *dl_drive_owner(const char *key);
 
 /* Indices of the drive's states in x (-1: absent). */
 typedef struct dl_drive_layout {
-	int nx, i1, i2, d1, ia;
+	int nx, i1, i2, d1, ia, dh;  /* dh: the sliding-mode drives' adaptive bound */
 } dl_drive_layout;
 
 typedef struct dl_drive {
@@ -87,6 +111,11 @@ typedef struct dl_drive {
 	int rule_p, rule_i;        /* Kp, Ki came from the rule */
 	int pid2;                  /* PID II: some gain on e2 */
 	double delta0, delta0_rate;  /* for e2 [rad], [rad/s] */
+	/* sliding mode: the law, and the reference motion's pieces */
+	dl_smc_law law;
+	int have_law;
+	int ndof, free[3];         /* the model's coordinates (lib/model.h) */
+	double twist0, Dg, TLc, cm;  /* reference twist, load, motor damping c_m */
 	dl_drive_layout x;
 } dl_drive;
 
@@ -97,6 +126,11 @@ typedef struct dl_drive {
 int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_model *m, double T0, double V,
                   double ref_accel, double ref_max, dl_err *e);
 
+/* Attach the design law to a sliding-mode drive d (after dl_drive_init):
+ * DL_EDATA when it is of another size or for the other input (a torque
+ * design on smc-dc, a voltage design on smc). */
+int dl_drive_set_law(dl_drive *d, const dl_smc_law *law, const char *name, dl_err *e);
+
 /* Initial drive states (zero integrals; i_a at its quasi-static value for
  * the initial speed). */
 void dl_drive_x0(const dl_drive *d, const dl_model *m, const double *qd, double *x);
@@ -105,6 +139,7 @@ void dl_drive_x0(const dl_drive *d, const dl_model *m, const double *qd, double 
  * -1, 0) and whether the integrals are clamped. */
 typedef struct dl_drive_mode {
 	int sat, clamp;
+	int layer;          /* sliding mode: 0 inside |s| <= eps, else sign(s) */
 } dl_drive_mode;
 
 /* What the drive does at one instant. */
@@ -115,6 +150,7 @@ typedef struct dl_drive_out {
 	double Va, ia;      /* motor voltage [V] and current [A] (0: no motor) */
 	double u;           /* controller output before saturation (torque: Tm; dc: V) */
 	double Pel, Pcu, Pmech;  /* V i, R i^2, Tm dphi [W] (0: no motor) */
+	double s, eta;      /* sliding mode: s = S x, the adaptive bound (alpha1 + alpha2 dhat) / L */
 } dl_drive_out;
 
 /* Evaluate at (t, z, zd) in full coordinates and drive states x; xdot may be
@@ -122,9 +158,10 @@ typedef struct dl_drive_out {
 void dl_drive_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const double *z, const double *zd,
                    const double *x, dl_drive_out *out, double *xdot);
 
-/* Switching functions (at most 3): u - umax, u + umax (umax = Tmax or
- * Vmax / Ka), and Ki e1 + Ki2 e2 (whose sign decides the clamp; a
- * constant 1 while the output is not saturated).
+/* Switching functions (at most 4).  PID: u - umax, u + umax (umax = Tmax
+ * or Vmax / Ka), and Ki e1 + Ki2 e2 (whose sign decides the clamp; a
+ * constant 1 while the output is not saturated).  Sliding mode: s - eps,
+ * s + eps, and for smc-dc V0 + u - Vmax, V0 + u + Vmax.
  * Returns their count (0 when the output is never limited). */
 int dl_drive_nroots(const dl_drive *d);
 void dl_drive_roots(const dl_drive *d, const dl_drive_mode *mode, double t, const double *z, const double *zd,

@@ -84,6 +84,7 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 	case DL_OPT_REF_MAX:
 		r->have_ref = 1;
 		return dl_cli_positive("ref-max", arg, &r->ref_max, 0, e) == 0 ? 1 : -1;
+	case DL_OPT_DESIGN: r->design = arg; return 1;
 	case DL_OPT_END: {
 		int id = r->drive_def ? r->drive_def->id : DL_DRIVE_TORQUE;
 		if (id != DL_DRIVE_TORQUE && (r->have_torque || r->have_accel || !r->compensate))
@@ -93,9 +94,14 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 			return dl_err_set(e, DL_EUSAGE, "--voltage goes with --drive dc, not --drive %s", r->drive_def->name), -1;
 		if (id == DL_DRIVE_DC && !r->have_voltage)
 			return dl_err_set(e, DL_EUSAGE, "--drive dc needs --voltage V"), -1;
-		if (r->have_ref && !r->drive_def->pid)
-			return dl_err_set(e, DL_EUSAGE, "--ref-accel and --ref-max go with a controller (--drive pid, pid-dc), "
-			                  "not --drive %s", r->drive_def->name), -1;
+		if (r->have_ref && !r->drive_def->pid && !r->drive_def->smc)
+			return dl_err_set(e, DL_EUSAGE, "--ref-accel and --ref-max go with a controller (--drive pid, pid-dc, "
+			                  "smc, smc-dc), not --drive %s", r->drive_def->name), -1;
+		if (r->design && !r->drive_def->smc)
+			return dl_err_set(e, DL_EUSAGE, "--design goes with --drive smc or smc-dc, not --drive %s",
+			                  r->drive_def->name), -1;
+		if (!r->design && r->drive_def->smc)
+			return dl_err_set(e, DL_EUSAGE, "--drive %s needs --design FILE (from smc-design)", r->drive_def->name), -1;
 	}
 		if (r->have_torque && r->have_accel)
 			return dl_err_set(e, DL_EUSAGE, "--torque and --accel exclude each other"), -1;
@@ -119,6 +125,23 @@ int dl_runopt_setup(dl_runopt *r, dl_setup *s, dl_params *p, dl_model *m, dl_err
 	    DL_OK)
 		return code;
 	r->sim.drive = &r->drive;
+	if (r->design) {
+		/* the design holds for the model and the drive it was made on: the
+		 * supply limit Vmax is the run's, not the linear model's */
+		static const char *const skip[] = {"Vmax", NULL};
+		dl_smc_law law;
+		dl_reader *h;
+		if ((code = dl_smc_law_read(r->design, &law, &h, e)) != DL_OK)
+			return code;
+		if ((code = dl_drive_set_law(&r->drive, &law, r->design, e)) == DL_OK && strcmp(law.model, m->def->name) != 0)
+			code = dl_err_set(e, DL_EDATA, "%s: a design for the %s model, this run's is %s", r->design, law.model,
+			                  m->def->name);
+		if (code == DL_OK)
+			code = dl_smc_params_match(h, p, skip, e);
+		dl_reader_free(h);
+		if (code != DL_OK)
+			return code;
+	}
 	return DL_OK;
 }
 

@@ -111,7 +111,7 @@ int dl_sim_run(const dl_model *m, const dl_sim_opts *o, dl_sim_sink sink, void *
                dl_integ_stats *st, dl_err *e)
 {
 	const dl_drive *d = o->drive && o->drive->def->id != DL_DRIVE_TORQUE ? o->drive : NULL;
-	rhs_ctx c = {m, {0}, o->Tm, d, {0, 0}};
+	rhs_ctx c = {m, {0}, o->Tm, d, {0, 0, 0}};
 	double q[DL_MAX_DOF] = {0}, qd[DL_MAX_DOF] = {0}, u[DL_STATE_MAX] = {0}, qdd[DL_MAX_DOF];
 	dl_model_aux aux;
 	dl_drive_out dout = {0};
@@ -208,13 +208,17 @@ const dl_sim_col dl_sim_drive_cols[DL_NDCOLS] = {
 	[DL_DCOL_PEL - DL_NCOLS] = {"Pel", "W", "electrical input Va ia"},
 	[DL_DCOL_PCU - DL_NCOLS] = {"Pcu", "W", "copper loss Ra ia^2"},
 	[DL_DCOL_PMECH - DL_NCOLS] = {"Pmech", "W", "motor's mechanical output Tm dphi"},
+	[DL_DCOL_S - DL_NCOLS] = {"s", "", "sliding variable s = S x (smc drives; unit: the input's times s)"},
+	[DL_DCOL_ETA - DL_NCOLS] = {"eta", "", "adaptive bound (alpha1 + alpha2 dhat) / L (smc drives; the input's unit)"},
 };
 
 static const dl_sim_col *col(int i) { return i < DL_NCOLS ? &dl_sim_cols[i] : &dl_sim_drive_cols[i - DL_NCOLS]; }
 
 int dl_sim_ncols(const dl_sim_opts *o)
 {
-	return o->drive && o->drive->def->id != DL_DRIVE_TORQUE ? DL_NCOLS + DL_NDCOLS : DL_NCOLS;
+	if (!o->drive || o->drive->def->id == DL_DRIVE_TORQUE)
+		return DL_NCOLS;
+	return o->drive->def->smc ? DL_NCOLS_ALL : DL_DCOL_S;
 }
 
 void dl_sim_colspec(const dl_sim_opts *o, char *buf)
@@ -222,7 +226,8 @@ void dl_sim_colspec(const dl_sim_opts *o, char *buf)
 	size_t len = 0;
 	buf[0] = '\0';
 	for (int i = 0; i < dl_sim_ncols(o); i++) {
-		const char *unit = i == DL_DCOL_U ? o->drive->def->u_unit : col(i)->unit;
+		const char *unit = i == DL_DCOL_U || i == DL_DCOL_ETA ? o->drive->def->u_unit
+		                 : i == DL_DCOL_S ? (o->drive->def->motor ? "V*s" : "N*m*s") : col(i)->unit;
 		len += snprintf(buf + len, DL_SIM_COLSPEC_MAX - len, "%s%s[%s]", i ? " " : "", col(i)->name, unit);
 	}
 }
@@ -268,5 +273,7 @@ void dl_sim_row(const dl_model *m, const dl_sim_sample *s, double *row)
 		row[DL_DCOL_PEL] = d->Pel;
 		row[DL_DCOL_PCU] = d->Pcu;
 		row[DL_DCOL_PMECH] = d->Pmech;
+		row[DL_DCOL_S] = d->s;
+		row[DL_DCOL_ETA] = d->eta;
 	}
 }

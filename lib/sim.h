@@ -79,12 +79,12 @@ enum {
 };
 extern const dl_sim_col dl_sim_cols[DL_NCOLS];
 /* The drive's columns, after those, for every drive but the constant
- * torque. */
+ * torque; the last two (s, eta) for the sliding-mode drives only. */
 enum { DL_DCOL_REF = DL_NCOLS, DL_DCOL_ERR, DL_DCOL_VA, DL_DCOL_IA, DL_DCOL_U, DL_DCOL_PEL, DL_DCOL_PCU,
-       DL_DCOL_PMECH, DL_NCOLS_ALL };
+       DL_DCOL_PMECH, DL_DCOL_S, DL_DCOL_ETA, DL_NCOLS_ALL };
 #define DL_NDCOLS (DL_NCOLS_ALL - DL_NCOLS)
 extern const dl_sim_col dl_sim_drive_cols[DL_NDCOLS];
-/* Columns of a run with options o: DL_NCOLS or DL_NCOLS_ALL. */
+/* Columns of a run with options o: DL_NCOLS, DL_DCOL_S or DL_NCOLS_ALL. */
 int dl_sim_ncols(const dl_sim_opts *o);
 /* "t[s] phi[rad] ..." of the run's columns into buf (at least
  * DL_SIM_COLSPEC_MAX). */
