@@ -162,15 +162,15 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 	return DL_OK;
 }
 
-static double omega_ref(const dl_drive *d, double t) { return fmin(d->ref_accel * t, d->ref_max); }
+static double omega_ref(const dl_drive *d, double t) { return fmin(d->ref_start + d->ref_accel * t, d->ref_max); }
 
 /* phi_ref = int_0^t Omega_ref and Omega_ref' */
 static double phi_ref(const dl_drive *d, double t)
 {
-	double a = d->ref_accel, th = a > 0 ? d->ref_max / a : INF;  /* the ramp ends at th */
-	return t <= th ? 0.5 * a * t * t : 0.5 * a * th * th + d->ref_max * (t - th);
+	double a = d->ref_accel, W0 = d->ref_start, th = a > 0 ? (d->ref_max - W0) / a : INF;  /* the ramp ends at th */
+	return t <= th ? W0 * t + 0.5 * a * t * t : W0 * th + 0.5 * a * th * th + d->ref_max * (t - th);
 }
-static double accel_ref(const dl_drive *d, double t) { return d->ref_accel * t < d->ref_max ? d->ref_accel : 0; }
+static double accel_ref(const dl_drive *d, double t) { return omega_ref(d, t) < d->ref_max ? d->ref_accel : 0; }
 
 int dl_drive_set_law(dl_drive *d, const dl_smc_law *law, const char *name, dl_err *e)
 {
@@ -231,8 +231,7 @@ static void pid_eval(const dl_drive *d, double t, const double *z, const double 
 /* The sliding-mode law's signals at one instant. */
 typedef struct {
 	double s, eta, k;   /* s = S x, the adaptive bound, the switching gain */
-	double eps;         /* the layer's half-width eps k / sigma */
-	double u;           /* -S A x - k sat(s/eps), sat taken as s/eps (the layer's formula) or held by mode */
+	double u;           /* -lambda s - k sat(s/eps), sat taken as s/eps (the layer's formula) or held by mode */
 	double u0;          /* the reference's input: torque [N m] or V0 [V] */
 } smc_sig;
 
@@ -240,7 +239,7 @@ static void smc_eval(const dl_drive *d, const dl_drive_mode *mode, double t, con
                      const double *x, smc_sig *g)
 {
 	const dl_smc_law *L = &d->law;
-	double X[2 * DL_LTV_MAXDOF], W = omega_ref(d, t), lin = 0, sat;
+	double X[2 * DL_LTV_MAXDOF], W = omega_ref(d, t), sat;
 	int n = d->ndof;
 	for (int i = 0; i < n; i++) {
 		int c = d->free[i];
@@ -250,15 +249,12 @@ static void smc_eval(const dl_drive *d, const dl_drive_mode *mode, double t, con
 		X[n + i] = zd[c] - v0;
 	}
 	g->s = 0;
-	for (int j = 0; j < 2 * n; j++) {
+	for (int j = 0; j < 2 * n; j++)
 		g->s += L->S[j] * X[j];
-		lin += L->SA[j] * X[j];
-	}
 	g->eta = (L->alpha1 + L->alpha2 * x[d->x.dh]) / L->L;
 	g->k = g->eta + L->sigma;
-	g->eps = L->eps * g->k / L->sigma;  /* the layer's gain k / eps(t) = sigma / eps: fixed */
-	sat = mode->layer ? mode->layer : g->s / g->eps;
-	g->u = -lin - g->k * sat;
+	sat = mode->layer ? mode->layer : g->s / L->eps;
+	g->u = -L->lambda * g->s - g->k * sat;
 	g->u0 = d->Dg * W - d->TLc + d->J * accel_ref(d, t);
 	if (d->def->motor)
 		g->u0 = d->Ra * (g->u0 + d->cm * W) / d->kt;
@@ -289,7 +285,7 @@ void dl_drive_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const
 		o->eta = g.eta;
 		o->u = g.u0 + g.u;
 		if (xdot)  /* the bound grows outside the layer, frozen while the voltage is held at a limit */
-			xdot[d->x.dh] = mode->layer && !mode->sat ? d->law.gamma * (fabs(g.s) - g.eps) : 0;
+			xdot[d->x.dh] = mode->layer && !mode->sat ? d->law.gamma * (fabs(g.s) - d->law.eps) : 0;
 		if (!d->def->motor) {
 			o->Tm = o->u;
 			return;
@@ -348,8 +344,8 @@ void dl_drive_roots(const dl_drive *d, const dl_drive_mode *mode, double t, cons
 		const dl_drive_mode in = {0, 0, 0};
 		smc_sig q;
 		smc_eval(d, &in, t, z, zd, x, &q);
-		g[0] = q.s - q.eps;
-		g[1] = q.s + q.eps;
+		g[0] = q.s - d->law.eps;
+		g[1] = q.s + d->law.eps;
 		if (d->def->motor) {
 			smc_eval(d, mode ? mode : &in, t, z, zd, x, &q);
 			g[2] = q.u0 + q.u - d->Vmax;
@@ -423,6 +419,8 @@ void dl_drive_header(dl_writer *w, const dl_drive *d)
 		dl_writer_comment(w, "motor power: kt/kb = %.6g (1 for an SI-consistent motor)", d->kb > 0 ? d->kt / d->kb : INF);
 	}
 	dl_writer_meta_double(w, "ref_accel", d->ref_accel);
+	if (d->ref_start != 0)
+		dl_writer_meta_double(w, "ref_start", d->ref_start);
 	dl_writer_meta_double(w, "ref_max", d->ref_max);
 	if (d->def->smc) {
 		const dl_smc_law *L = &d->law;
@@ -435,8 +433,9 @@ void dl_drive_header(dl_writer *w, const dl_drive *d)
 		dl_writer_meta_double(w, "smc.gamma", L->gamma);
 		dl_writer_meta_double(w, "smc.delta_hat0", L->delta_hat0);
 		dl_writer_meta(w, "smc.law", "%s", d->def->motor
-		               ? "V = sat(V0 + u, Vmax), V0 = Ra (u0 + c_m Omega_ref)/kt, u = -S A x - k sat(s/eps)"
-		               : "Tm = u0 + u, u0 = Dg Omega_ref - T_Lc + J_rigid Omega_ref', u = -S A x - k sat(s/eps)");
+		               ? "V = sat(V0 + u, Vmax), V0 = Ra (u0 + c_m Omega_ref)/kt, u = -lambda s - k sat(s/eps)"
+		               : "Tm = u0 + u, u0 = Dg Omega_ref - T_Lc + J_rigid Omega_ref', u = -lambda s - k sat(s/eps)");
+		dl_writer_meta_double(w, "smc.lambda", L->lambda);
 		return;
 	}
 	if (!d->def->pid)

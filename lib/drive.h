@@ -14,8 +14,8 @@
  *   Tm = (k_t V - k_t k_b dphi) / R_a - b_m dphi                  (eq. 7.16)
  * A rotor inertia J_m adds to the input shaft's J1.
  *
- * The controllers.  Reference Omega_ref(t) = min(a t, W_max) (the seed's
- * ramp, a = 2 rad/s^2), errors
+ * The controllers.  Reference Omega_ref(t) = min(W0 + a t, W_max) (the
+ * seed's ramp, a = 2 rad/s^2, W0 = 0 unless --ref-start), errors
  *   e1 = Omega_ref - dphi      (the seed's eq. 7.7 writes dphi - Omega_ref: a sign slip)
  *   e2 = delta0(t) - delta     (PID II, 3-DOF only)
  *   u  = Kp e1 + Ki I1 + Kd D1  +  Kp2 e2 + Ki2 I2 + Kd2 de2/dt
@@ -37,12 +37,9 @@
  * from the reference motion q0(t) = (phi_ref(t), delta0(t), twist0),
  * phi_ref = int Omega_ref dt, q0' = (Omega_ref, delta0_rate, 0):
  *   x = (q - q0, q' - q0'),  s = S x,  k = (alpha1 + alpha2 dhat) / L + sigma,
- *   u = -S A x - k sat(s / eps_k),  dhat' = gamma max(|s| - eps_k, 0),
- *   eps_k = eps k / sigma
- * (the layer widens with the gain, Slotine's balance: inside it the law is
- * the linear u = -S A x - (sigma / eps) s whatever k, the closed loop
- * smc-design checks by Floquet; a fixed width would make the layer's gain
- * k / eps, here up to 1e5 1/s, the stiffest mode of the run)
+ *   u = -lambda s - k sat(s / eps),  dhat' = gamma max(|s| - eps, 0)
+ * (the seed's 5.40 with S B_N = 1: its linear part -(G C B_N)^-1 G y is
+ * -lambda s, lambda = 1)
  * (the adaptive bound dhat is a state, frozen while the voltage is
  * saturated: anti-windup).  The input is the reference's own plus u:
  *   smc     Tm = u0 + u,  u0 = Dg Omega_ref - T_Lc + J_rigid Omega_ref'
@@ -103,6 +100,7 @@ typedef struct dl_drive {
 	double T0;                 /* torque: the constant torque Tm [N m] */
 	double V;                  /* dc: the supply voltage [V] */
 	double ref_accel, ref_max; /* reference ramp [rad/s^2], hold [rad/s] (inf: none) */
+	double ref_start;          /* Omega_ref(0) [rad/s] (0; runopt's --ref-start, set after init) */
 	/* motor */
 	double kt, kb, Ra, La, Ka, Jm, bm, Vmax;
 	/* controller; the rule's numbers beside */

@@ -48,7 +48,12 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 			return -1;
 		r->sim.twist_init = v * M_PI / 180;
 		return 1;
-	case DL_OPT_SPEED_INIT: return dl_cli_double("speed-init", arg, &r->sim.speed_init, e) == 0 ? 1 : -1;
+	case DL_OPT_SPEED_INIT:
+		r->have_speed_init = 1;
+		return dl_cli_double("speed-init", arg, &r->sim.speed_init, e) == 0 ? 1 : -1;
+	case DL_OPT_REF_START:
+		r->have_ref = 1;
+		return dl_cli_positive("ref-start", arg, &r->ref_start, 0, e) == 0 ? 1 : -1;
 	case DL_OPT_TEND:
 		r->have_tend = 1;
 		return dl_cli_positive("t-end", arg, &r->sim.t_end, 1, e) == 0 ? 1 : -1;
@@ -100,6 +105,8 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 		if (r->design && !r->drive_def->smc)
 			return dl_err_set(e, DL_EUSAGE, "--design goes with --drive smc or smc-dc, not --drive %s",
 			                  r->drive_def->name), -1;
+		if (!r->have_speed_init)
+			r->sim.speed_init = r->ref_start;  /* start on the reference */
 		if (!r->design && r->drive_def->smc)
 			return dl_err_set(e, DL_EUSAGE, "--drive %s needs --design FILE (from smc-design)", r->drive_def->name), -1;
 	}
@@ -125,6 +132,7 @@ int dl_runopt_setup(dl_runopt *r, dl_setup *s, dl_params *p, dl_model *m, dl_err
 	    DL_OK)
 		return code;
 	r->sim.drive = &r->drive;
+	r->drive.ref_start = r->ref_start;
 	if (r->design) {
 		/* the design holds for the model and the drive it was made on: the
 		 * supply limit Vmax is the run's, not the linear model's */

@@ -104,11 +104,11 @@ static double unmatched(int nx, int m, const double *B, int k, const double *X)
 	return dl_mat_fro(nx, k, R);
 }
 
-int dl_smc_ltv_bounds(const dl_ltv *L, const double *A, const double *B, const double *S, int nt, dl_smc_bounds *b,
-                      dl_err *e)
+int dl_smc_ltv_bounds(const dl_ltv *L, const double *A, const double *B, const double *S, double lambda, int nt,
+                      dl_smc_bounds *b, dl_err *e)
 {
 	int n = L->n, nx = 2 * n, m = L->m, code;
-	double At[MAXX * MAXX], Bt[MAXX * MAXM], Ft[MAXX], SA[MAXM * MAXX], row[MAXM * MAXX], xi[MAXM * MAXM];
+	double At[MAXX * MAXX], Bt[MAXX * MAXM], Ft[MAXX], row[MAXM * MAXX], xi[MAXM * MAXM];
 	double T = dl_ltv_period(L), bn = dl_mat_fro(nx, m, B);
 
 	memset(b, 0, sizeof *b);
@@ -117,20 +117,21 @@ int dl_smc_ltv_bounds(const dl_ltv *L, const double *A, const double *B, const d
 		return code;
 	if (nt < 2)
 		return dl_err_set(e, DL_EUSAGE, "%d times per period: want at least 2", nt);
-	dl_mat_mul(m, nx, nx, 1, S, 0, A, 0, 0, SA);
 	for (int j = 0; j < nt; j++) {
 		double t = T * j / nt, h, a2, lo;
 		if ((code = dl_smc_ltv_at(L, t, At, Bt, Ft, e)) != DL_OK)
 			return code;
-		for (int q = 0; q < nx * nx; q++)
-			At[q] -= A[q];  /* H(t) */
 		for (int q = 0; q < nx * m; q++)
 			Bt[q] -= B[q];  /* dB_N(t) */
 		dl_mat_mul(m, m, nx, 1, S, 0, Bt, 0, 0, xi);
-		/* S H - xi S A */
+		/* S A(t) - lambda (I + xi) S */
 		dl_mat_mul(m, nx, nx, 1, S, 0, At, 0, 0, row);
-		dl_mat_mul(m, nx, m, -1, xi, 0, SA, 0, 1, row);
+		dl_mat_mul(m, nx, m, -lambda, xi, 0, S, 0, 1, row);
+		for (int q = 0; q < m * nx; q++)
+			row[q] -= lambda * S[q];
 		a2 = dl_mat_fro(m, nx, row);
+		for (int q = 0; q < nx * nx; q++)
+			At[q] -= A[q];  /* H(t) */
 		dl_mat_mul(m, 1, nx, 1, S, 0, Ft, 0, 0, row);
 		b->alpha1 = fmax(b->alpha1, dl_mat_fro(m, 1, row));
 		b->alpha2 = fmax(b->alpha2, a2);
@@ -314,7 +315,7 @@ int dl_smc_law_read(const char *path, dl_smc_law *law, dl_reader **hdr, dl_err *
 		                  "one input", dl_reader_name(r), dims[0], dims[1], dims[2], DL_LTV_MAXDOF);
 		goto out;
 	}
-	if ((code = meta_list(r, "smc.S", law->nx, law->S, e)) || (code = meta_list(r, "smc.SA", law->nx, law->SA, e)) ||
+	if ((code = meta_list(r, "smc.S", law->nx, law->S, e)) || (code = meta_list(r, "reach.lambda", 1, &law->lambda, e)) ||
 	    (code = meta_list(r, "reach.alpha1", 1, &law->alpha1, e)) ||
 	    (code = meta_list(r, "reach.alpha2", 1, &law->alpha2, e)) ||
 	    (code = meta_list(r, "reach.L", 1, &law->L, e)) || (code = meta_list(r, "reach.sigma", 1, &law->sigma, e)) ||
@@ -324,9 +325,9 @@ int dl_smc_law_read(const char *path, dl_smc_law *law, dl_reader **hdr, dl_err *
 	    (code = meta_list(r, "Omega", 1, &law->Omega, e)))
 		goto out;
 	if (!(law->L > 0) || !(law->eps > 0) || !(law->sigma > 0) || !(law->gamma >= 0) || !(law->alpha1 >= 0) ||
-	    !(law->alpha2 >= 0) || !(law->delta_hat0 >= 0)) {
+	    !(law->alpha2 >= 0) || !(law->delta_hat0 >= 0) || !(law->lambda >= 0)) {
 		code = dl_err_set(e, DL_EDATA, "%s: reach.L = %g, eps = %g, sigma = %g must be > 0, gamma, alpha1, alpha2, "
-		                  "delta_hat0 >= 0", dl_reader_name(r), law->L, law->eps, law->sigma);
+		                  "delta_hat0, lambda >= 0", dl_reader_name(r), law->L, law->eps, law->sigma);
 		goto out;
 	}
 	snprintf(law->model, sizeof law->model, "%s", (v = dl_smc_meta(r, "model")) ? v : "");
@@ -355,8 +356,6 @@ static int at_speed(const dl_ltv *L, const dl_smc_ltv_opts *o, const dl_smc_ltv_
 	dl_ltv Lc;
 	dl_floquet F;
 	int code;
-	if ((code = dl_smc_ltv_bounds(L, res->A, res->B, res->d.S, o->nt, &sp->b, e)) != DL_OK)
-		return code;
 	if ((code = dl_smc_ltv_closed(L, res->G, 2 * L->order + 2, &Lc, e)) != DL_OK)
 		return code;
 	code = dl_floquet_compute(&Lc, &o->fo, &F, e);
@@ -373,14 +372,15 @@ static int at_speed(const dl_ltv *L, const dl_smc_ltv_opts *o, const dl_smc_ltv_
 int dl_smc_ltv_design_run(const dl_ltv *L, const dl_smc_ltv_opts *o, dl_smc_ltv_design *res, dl_err *e)
 {
 	int n = L->n, nx = 2 * n, m = L->m, r = nx - m, code, ns = o->nomega ? o->nomega : 1;
-	double *Q = NULL, *R = NULL, kappa;
+	double *Q = NULL, *R = NULL;
 
 	memset(res, 0, sizeof *res);
 	res->n = n;
 	res->nx = nx;
 	res->m = m;
-	if (!(o->sigma > 0) || !(o->eps > 0))
-		return dl_err_set(e, DL_EUSAGE, "sigma = %g, eps = %g: both must be > 0", o->sigma, o->eps);
+	if (!(o->sigma > 0) || !(o->eps > 0) || !(o->lambda >= 0) || !(o->delta_hat0 >= 0))
+		return dl_err_set(e, DL_EUSAGE, "sigma = %g, eps = %g must be > 0, lambda = %g, delta_hat0 = %g >= 0",
+		                  o->sigma, o->eps, o->lambda, o->delta_hat0);
 	res->A = calloc((size_t)nx * nx + (size_t)nx * m + nx + 2 * (size_t)m * nx + (size_t)r * r + (size_t)m * m,
 	                sizeof *res->A);
 	res->speed = calloc(ns, sizeof *res->speed);
@@ -404,34 +404,51 @@ int dl_smc_ltv_design_run(const dl_ltv *L, const dl_smc_ltv_opts *o, dl_smc_ltv_
 	                                  &res->of, e)) != DL_OK)
 		return code;
 	dl_mat_mul(m, nx, nx, 1, res->d.S, 0, res->A, 0, 0, res->SA);
-	kappa = o->sigma / o->eps;
-	for (int q = 0; q < m * nx; q++)
-		res->G[q] = res->SA[q] + kappa * res->d.S[q];
 	res->nspeed = ns;
-	res->alpha1 = res->alpha2 = 0;
-	res->L = INFINITY;
-	for (int k = 0; k < ns; k++) {
-		dl_smc_ltv_speed *sp = &res->speed[k];
-		sp->Omega = o->nomega ? o->omegas[k] : o->Omega;
-		if (!o->nomega || fabs(sp->Omega - o->Omega) <= 1e-12 * o->Omega) {
-			code = at_speed(L, o, res, sp, e);
+	/* two passes over the speeds: the bounds (which fix k_min), then the
+	 * closed loop with the gain k_min gives */
+	for (int pass = 0; pass < 2; pass++) {
+		if (pass == 0) {
+			res->alpha1 = res->alpha2 = 0;
+			res->L = INFINITY;
 		} else {
+			if (!(res->L > 0))
+				return dl_err_set(e, DL_EDATA, "L = min (1 + S dB_N(t)) = %g <= 0: the input's gain changes sign "
+				                  "over the period, no switching gain reaches the surface", res->L);
+			res->k_min = (res->alpha1 + res->alpha2 * o->delta_hat0) / res->L + o->sigma;
+			for (int q = 0; q < m * nx; q++)
+				res->G[q] = (o->lambda + res->k_min / o->eps) * res->d.S[q];
+		}
+		for (int k = 0; k < ns; k++) {
+			dl_smc_ltv_speed *sp = &res->speed[k];
 			dl_ltv Lk;
-			if (!L->hdr) {
-				code = dl_err_set(e, DL_EUSAGE, "other speeds need a system read from a linearize stream");
-			} else if ((code = dl_smc_ltv_relinearize(L->hdr, sp->Omega, L->ns ? L->ns : 2 * L->order + 2, L->order, &Lk, e)) == DL_OK) {
-				code = at_speed(&Lk, o, res, sp, e);
+			const dl_ltv *Ls = L;
+			sp->Omega = o->nomega ? o->omegas[k] : o->Omega;
+			code = DL_OK;
+			if (o->nomega && fabs(sp->Omega - o->Omega) > 1e-12 * o->Omega) {
+				if (!L->hdr)
+					code = dl_err_set(e, DL_EUSAGE, "other speeds need a system read from a linearize stream");
+				else if ((code = dl_smc_ltv_relinearize(L->hdr, sp->Omega, L->ns ? L->ns : 2 * L->order + 2, L->order,
+				                                        &Lk, e)) == DL_OK)
+					Ls = &Lk;
+			}
+			if (code == DL_OK)
+				code = pass == 0 ? dl_smc_ltv_bounds(Ls, res->A, res->B, res->d.S, o->lambda, o->nt, &sp->b, e)
+				                 : at_speed(Ls, o, res, sp, e);
+			if (Ls != L)
 				dl_ltv_free(&Lk);
+			if (code != DL_OK) {
+				dl_err_prefix(e, "at Omega = %g rad/s", sp->Omega);
+				return code;
+			}
+			if (pass == 0) {
+				res->alpha1 = fmax(res->alpha1, sp->b.alpha1);
+				res->alpha2 = fmax(res->alpha2, sp->b.alpha2);
+				res->L = fmin(res->L, sp->b.L);
+			} else {
+				res->max_abs_mu = fmax(res->max_abs_mu, sp->max_abs_mu);
 			}
 		}
-		if (code != DL_OK) {
-			dl_err_prefix(e, "at Omega = %g rad/s", sp->Omega);
-			return code;
-		}
-		res->alpha1 = fmax(res->alpha1, sp->b.alpha1);
-		res->alpha2 = fmax(res->alpha2, sp->b.alpha2);
-		res->L = fmin(res->L, sp->b.L);
-		res->max_abs_mu = fmax(res->max_abs_mu, sp->max_abs_mu);
 	}
 	return DL_OK;
 }

@@ -17,13 +17,15 @@
  * unmatched remainders (I - B_N B_N^+) H etc. are what the seed drops: we
  * report their size.
  *
- * Bounds (the seed's 5.28-5.33 restated).  With S B_N = I_m (lib/smc.h)
- * and the law u = -S A x - k sat(s / eps), s = S x, exactly
- *     s' = (S H(t) - xi(t) S A) x + S F(t) - (I + xi(t)) k sat(s / eps),
- *     xi(t) = S dB_N(t)  (m x m),
+ * Bounds (the seed's 5.23-5.33, which are consistent once read with S B_N
+ * = I_m, lib/smc.h).  The law (5.40) u = -lambda s - k sat(s / eps), s = S
+ * x (the seed's lambda = (G C B_N)^-1 = 1), gives exactly
+ *     s' = (S A(t) - lambda (I + xi(t)) S) x + S F(t) - (I + xi(t)) k sat(s / eps),
+ *     xi(t) = S dB_N(t)  (m x m),  S A(t) = S (A + H(t)),
  * so s's' < 0 outside the layer when k > (alpha1 + alpha2 |x|) / L with
- *     alpha1 = max_t |S F(t)|,  alpha2 = max_t ||S H(t) - xi(t) S A||_2,
+ *     alpha1 = max_t |S F(t)|,  alpha2 = max_t ||S (A + H(t)) - lambda (I + xi(t)) S||_2,
  *     L = min_t sigma_min(I + xi(t))
+ * (the seed's 5.31-5.33 with lambda = 1)
  * (Frobenius norms for m > 1, which bound the 2-norms from above; L then
  * from 1 - ||xi||_F, a lower bound).  dl_smc_ltv_bounds evaluates them on
  * nt equispaced times of one period of one system.
@@ -58,11 +60,12 @@ typedef struct dl_smc_bounds {
 } dl_smc_bounds;
 
 /* The bounds of the design (A, B_N, S: nx x nx, nx x m, m x nx, the
- * constant part the surface was designed on) on the system L (the same
- * model at one speed), at nt >= 2 times t_j = j T / nt.  DL_ENUM (singular
- * M), DL_EDATA (L is not of the design's size). */
-int dl_smc_ltv_bounds(const dl_ltv *L, const double *A, const double *B, const double *S, int nt, dl_smc_bounds *b,
-                      dl_err *e);
+ * constant part the surface was designed on; lambda the law's linear
+ * gain) on the system L (the same model at one speed), at nt >= 2 times
+ * t_j = j T / nt.  DL_ENUM (singular M), DL_EDATA (L is not of the
+ * design's size). */
+int dl_smc_ltv_bounds(const dl_ltv *L, const double *A, const double *B, const double *S, double lambda, int nt,
+                      dl_smc_bounds *b, dl_err *e);
 
 /* The closed loop of L under u = -G x (G m x nx, column-major):
  *     M x'' + (C + B G_v) x' + (K + B G_q) x = f,   G = [G_q G_v],
@@ -82,7 +85,8 @@ int dl_smc_ltv_relinearize(const dl_reader *hdr, double Omega, int ns, int order
 /* The law simulate applies (docs/smc.md): what a design stream holds. */
 typedef struct dl_smc_law {
 	int n, nx, m;              /* dofs, states 2n, inputs (1) */
-	double S[2 * DL_LTV_MAXDOF], SA[2 * DL_LTV_MAXDOF];  /* m x nx, row-major = column-major for m = 1 */
+	double S[2 * DL_LTV_MAXDOF];  /* m x nx, row-major = column-major for m = 1 */
+	double lambda;             /* the linear gain on s */
 	double alpha1, alpha2, L;  /* bounds over the period and the speed range */
 	double sigma, eps, gamma, delta_hat0;
 	double Omega;              /* design speed */
@@ -104,14 +108,16 @@ typedef struct dl_smc_ltv_opts {
 	int nomega;            /* 0: the stream's own speed only */
 	double Omega;          /* the stream's speed (its header's Omega) */
 	int nt;                /* times per period for the bounds */
+	double lambda;         /* the law's linear gain on s (>= 0; the seed's 1) */
 	double sigma, eps;     /* reaching margin, boundary-layer width (> 0) */
+	double delta_hat0;     /* the adaptive bound's start (>= 0): the closed loop's gain k_min */
 	dl_floquet_opts fo;
 } dl_smc_ltv_opts;
 
 typedef struct dl_smc_ltv_speed {
 	double Omega;
 	dl_smc_bounds b;
-	double max_abs_mu, max_re_lambda;  /* closed loop u = -(S A + (sigma/eps) S) x */
+	double max_abs_mu, max_re_lambda;  /* closed loop u = -(lambda + k_min / eps) S x */
 	double liouville_rel;
 } dl_smc_ltv_speed;
 
@@ -119,8 +125,9 @@ typedef struct dl_smc_ltv_design {
 	int n, nx, m;
 	double *A, *B, *F0;      /* the constant part (nx x nx, nx x m, nx), column-major */
 	dl_smc d;                /* regular form, K, S (lib/smc.h) */
-	double *SA;              /* m x nx: the law's linear part u = -S A x */
-	double *G;               /* m x nx: the closed loop's gain S A + (sigma/eps) S */
+	double *SA;              /* m x nx: S A, the equivalent control's gain (informative) */
+	double *G;               /* m x nx: the closed loop's gain (lambda + k_min / eps) S */
+	double k_min;            /* (alpha1 + alpha2 delta_hat0) / L + sigma: the smallest switching gain */
 	dl_smc_of of;            /* the output check (of.p = 0 when not asked) */
 	int nspeed;
 	dl_smc_ltv_speed *speed;

@@ -55,6 +55,7 @@ static void usage(FILE *f)
 	        "  --drive NAME            torque (default), dc, pid, pid-dc, smc, smc-dc (lib/drive.h)\n"
 	        "  --voltage V             drive dc: the supply voltage\n"
 	        "  --ref-accel A, --ref-max W  controllers: reference ramp Omega_ref = min(A t, W) (default 2, inf)\n"
+	        "  --ref-start W0          controllers: Omega_ref = min(W0 + A t, W), start at speed W0 (default 0)\n"
 	        "  --design FILE           drives smc, smc-dc: the design of smc-design (docs/smc.md)\n"
 	        "  --delta-init-deg D      delta(0) (3-DOF; default delta0)\n"
 	        "  --twist-init-deg P      twist(0) (default twist0)\n"

@@ -11,14 +11,15 @@
  *   A, B_N from the mean coefficients, M(t)^-1 exact.  Regular form by QR
  *   (T B_N = [0; B2]), LQR on the reduced pair (A11, A12) with Q =
  *   diag(--q), R = diag(--r) (defaults I), S = B2^-1 [K I] T (S B_N = I).
- *   Law (simulate --drive smc|smc-dc):
- *     u = -S A x - k sat(s / eps),  s = S x,  k = (alpha1 + alpha2 dhat) / L + sigma,
+ *   Law (the seed's 5.40; simulate --drive smc|smc-dc):
+ *     u = -lambda s - k sat(s / eps),  s = S x,  k = (alpha1 + alpha2 dhat) / L + sigma,
  *     dhat' = gamma max(|s| - eps, 0)  (the adaptive bound, a state)
- *   with alpha1 = max |S F_N|, alpha2 = max ||S H - (S dB_N) S A||, L = min
- *   (1 + S dB_N) over the period and the design speeds (--omega-range: each
- *   speed linearised again from the stream header's model).  Closed loop in
- *   the layer with the smallest gain, u = -(S A + (sigma/eps) S) x, at each
- *   speed: Floquet multipliers (lib/floquet.h), stable when max |mu| < 1.
+ *   with alpha1 = max |S F_N|, alpha2 = max ||S (A + H) - lambda (1 + S dB_N) S||,
+ *   L = min (1 + S dB_N) over the period and the design speeds
+ *   (--omega-range: each speed linearised again from the stream header's
+ *   model).  Closed loop in the layer with the smallest gain k_min (dhat =
+ *   dhat0), u = -(lambda + k_min / eps) s, at each speed: Floquet
+ *   multipliers (lib/floquet.h), stable when max |mu| < 1.
  *   Output check for y = C x (--outputs; default the seed's sensors, the
  *   input angle and speed and the lateral angle and rate): rank C B_N,
  *   invariant zeros, S = G C.
@@ -50,8 +51,8 @@
 
 typedef struct {
 	dl_smc_ltv_opts so;
-	double q[MAXL], r[MAXL], lo, hi, gamma, dhat0, omegas[64], C[MAXL * MAXL];
-	int nq, nr, npoints, have_range, have_eps, digits;
+	double q[MAXL], r[MAXL], lo, hi, gamma, omegas[64], C[MAXL * MAXL];
+	int nq, nr, npoints, have_range, digits;
 	const char *outputs, *in, *out;
 } options;
 
@@ -67,8 +68,9 @@ static void usage(FILE *f)
 	        "  --omega-range LO:HI     design speeds for the bounds and the Floquet check [rad/s]\n"
 	        "                          (default: the stream's own speed)\n"
 	        "  --omega-points N        speeds in the range, equispaced (default 5)\n"
+	        "  --lambda L              linear gain of the law on s (default 1, the seed's)\n"
 	        "  --sigma S               reaching margin in the input's unit (default 1)\n"
-	        "  --eps E                 boundary-layer width of sat(s/eps) (default sigma / (2 pi 5 Hz))\n"
+	        "  --eps E                 boundary-layer width of sat(s/eps) (default 1, the seed's sat(s))\n"
 	        "  --gamma G               adaptation rate of the bound dhat' = G max(|s| - eps, 0) (default 1)\n"
 	        "  --delta-hat0 D          initial bound dhat(0) on |x| (default 0)\n"
 	        "  --times N               times per period for the bounds (default 64)\n"
@@ -78,7 +80,7 @@ static void usage(FILE *f)
 	        "Example: linearize -p datasets/params/supercritical.par --omega 300 --drive torque | smc-design\n");
 }
 
-enum { O_Q = 256, O_R, O_OUTPUTS, O_RANGE, O_POINTS, O_SIGMA, O_EPS, O_GAMMA, O_DHAT, O_TIMES, O_DIGITS };
+enum { O_Q = 256, O_R, O_OUTPUTS, O_RANGE, O_POINTS, O_SIGMA, O_EPS, O_GAMMA, O_DHAT, O_TIMES, O_DIGITS, O_LAMBDA };
 
 /* "1,2,3" into v (at most MAXL); -1 when malformed. */
 static int list(const char *name, const char *arg, double *v, int *n, dl_err *e)
@@ -112,9 +114,10 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 	}
 	case O_POINTS: return dl_cli_int("omega-points", arg, 1, 64, &o->npoints, e) == 0 ? 1 : -1;
 	case O_SIGMA: return dl_cli_positive("sigma", arg, &o->so.sigma, 1, e) == 0 ? 1 : -1;
-	case O_EPS: o->have_eps = 1; return dl_cli_positive("eps", arg, &o->so.eps, 1, e) == 0 ? 1 : -1;
+	case O_EPS: return dl_cli_positive("eps", arg, &o->so.eps, 1, e) == 0 ? 1 : -1;
+	case O_LAMBDA: return dl_cli_positive("lambda", arg, &o->so.lambda, 0, e) == 0 ? 1 : -1;
 	case O_GAMMA: return dl_cli_positive("gamma", arg, &o->gamma, 0, e) == 0 ? 1 : -1;
-	case O_DHAT: return dl_cli_positive("delta-hat0", arg, &o->dhat0, 0, e) == 0 ? 1 : -1;
+	case O_DHAT: return dl_cli_positive("delta-hat0", arg, &o->so.delta_hat0, 0, e) == 0 ? 1 : -1;
 	case O_TIMES: return dl_cli_int("times", arg, 2, 1 << 16, &o->so.nt, e) == 0 ? 1 : -1;
 	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
 	case 'o': o->out = arg; return 1;
@@ -125,7 +128,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 
 static const struct option longopts[] = {
 	{"q", 1, 0, O_Q}, {"r", 1, 0, O_R}, {"outputs", 1, 0, O_OUTPUTS}, {"omega-range", 1, 0, O_RANGE},
-	{"omega-points", 1, 0, O_POINTS}, {"sigma", 1, 0, O_SIGMA}, {"eps", 1, 0, O_EPS}, {"gamma", 1, 0, O_GAMMA},
+	{"omega-points", 1, 0, O_POINTS}, {"sigma", 1, 0, O_SIGMA}, {"eps", 1, 0, O_EPS}, {"gamma", 1, 0, O_GAMMA}, {"lambda", 1, 0, O_LAMBDA},
 	{"delta-hat0", 1, 0, O_DHAT}, {"times", 1, 0, O_TIMES}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
 	DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 
@@ -219,15 +222,17 @@ static void write_design(dl_writer *w, const options *o, const dl_ltv *L, const 
 	dl_writer_meta_double(w, "reach.sigma", o->so.sigma);
 	dl_writer_meta_double(w, "reach.eps", o->so.eps);
 	dl_writer_meta_double(w, "reach.gamma", o->gamma);
-	dl_writer_meta_double(w, "reach.delta_hat0", o->dhat0);
-	dl_writer_meta(w, "reach.law", "u = -S A x - k sat(s/eps), k = (alpha1 + alpha2 dhat)/L + sigma, "
+	dl_writer_meta_double(w, "reach.delta_hat0", o->so.delta_hat0);
+	dl_writer_meta_double(w, "reach.lambda", o->so.lambda);
+	dl_writer_meta_double(w, "reach.k_min", D->k_min);
+	dl_writer_meta(w, "reach.law", "u = -lambda s - k sat(s/eps), k = (alpha1 + alpha2 dhat)/L + sigma, "
 	               "dhat' = gamma max(|s| - eps, 0)");
 	dl_writer_meta(w, "output.names", "%s", o->outputs ? o->outputs : D->n == 3 ? "phi,dphi,delta,ddelta" : "phi,dphi");
 	dl_writer_meta(w, "output.status", "%s", D->of.status == DL_SMC_OF_OK ? "ok" : "fails");
 	dl_writer_meta(w, "output.check", "%s", D->of.msg);
 	if (D->of.G)
 		meta_matrix(w, "output.G", m, D->of.p, D->of.G);
-	dl_writer_meta(w, "closed_loop", "u = -(S A + (sigma/eps) S) x on each design speed's system: Floquet");
+	dl_writer_meta(w, "closed_loop", "u = -(lambda + k_min/eps) s on each design speed's system: Floquet");
 	dl_writer_meta_double(w, "closed_loop.max_abs_mu", D->max_abs_mu);
 	dl_writer_meta(w, "closed_loop.stable", "%s", D->max_abs_mu < 1 ? "yes" : "NO");
 	dl_writer_columns(w, "Omega[rad/s] alpha1 alpha2 L xi_max h_unmatched f_unmatched max_abs_mu max_re_lambda[1/s] "
@@ -252,12 +257,12 @@ int main(int argc, char **argv)
 
 	dl_cli_init("smc-design");
 	o.so.sigma = 1;
+	o.so.eps = 1;
+	o.so.lambda = 1;
 	o.so.nt = 64;
 	dl_floquet_opts_default(&o.so.fo);
 	if ((code = dl_cli_parse(&cli, argc, argv, option, &o)) != DL_OK)
 		return code == DL_CLI_DONE ? 0 : code;
-	if (!o.have_eps)
-		o.so.eps = o.so.sigma / (2 * M_PI * 5);
 	if ((code = dl_ltv_read(o.in, &L, &e)) != DL_OK)
 		goto out;
 	r = 2 * L.n - L.m;
