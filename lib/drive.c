@@ -230,16 +230,17 @@ static void pid_eval(const dl_drive *d, double t, const double *z, const double 
 
 /* The sliding-mode law's signals at one instant. */
 typedef struct {
-	double s, eta, k;   /* s = S x, the adaptive bound, the switching gain */
+	double s, eta;      /* s = S x, the adaptive bound */
 	double u;           /* -lambda s - k sat(s/eps), sat taken as s/eps (the layer's formula) or held by mode */
+	double dhat_rate;   /* the bound's rate outside the layer */
 	double u0;          /* the reference's input: torque [N m] or V0 [V] */
 } smc_sig;
 
 static void smc_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const double *z, const double *zd,
                      const double *x, smc_sig *g)
 {
-	const dl_smc_law *L = &d->law;
-	double X[2 * DL_LTV_MAXDOF], W = omega_ref(d, t), sat;
+	double X[2 * DL_LTV_MAXDOF], W = omega_ref(d, t);
+	dl_smc_law_out lo;
 	int n = d->ndof;
 	for (int i = 0; i < n; i++) {
 		int c = d->free[i];
@@ -248,13 +249,11 @@ static void smc_eval(const dl_drive *d, const dl_drive_mode *mode, double t, con
 		X[i] = z[c] - q0;
 		X[n + i] = zd[c] - v0;
 	}
-	g->s = 0;
-	for (int j = 0; j < 2 * n; j++)
-		g->s += L->S[j] * X[j];
-	g->eta = (L->alpha1 + L->alpha2 * x[d->x.dh]) / L->L;
-	g->k = g->eta + L->sigma;
-	sat = mode->layer ? mode->layer : g->s / L->eps;
-	g->u = -L->lambda * g->s - g->k * sat;
+	dl_smc_law_eval(&d->law, X, x[d->x.dh], mode->layer, &lo);
+	g->s = lo.s;
+	g->eta = lo.eta;
+	g->u = lo.u;
+	g->dhat_rate = lo.dhat_rate;
 	g->u0 = d->Dg * W - d->TLc + d->J * accel_ref(d, t);
 	if (d->def->motor)
 		g->u0 = d->Ra * (g->u0 + d->cm * W) / d->kt;
@@ -285,7 +284,7 @@ void dl_drive_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const
 		o->eta = g.eta;
 		o->u = g.u0 + g.u;
 		if (xdot)  /* the bound grows outside the layer, frozen while the voltage is held at a limit */
-			xdot[d->x.dh] = mode->layer && !mode->sat ? d->law.gamma * (fabs(g.s) - d->law.eps) : 0;
+			xdot[d->x.dh] = mode->sat ? 0 : g.dhat_rate;
 		if (!d->def->motor) {
 			o->Tm = o->u;
 			return;

@@ -452,3 +452,14 @@ int dl_smc_ltv_design_run(const dl_ltv *L, const dl_smc_ltv_opts *o, dl_smc_ltv_
 	}
 	return DL_OK;
 }
+
+void dl_smc_law_eval(const dl_smc_law *law, const double *x, double dhat, int layer, dl_smc_law_out *o)
+{
+	o->s = 0;
+	for (int j = 0; j < law->nx; j++)
+		o->s += law->S[j] * x[j];
+	o->eta = (law->alpha1 + law->alpha2 * dhat) / law->L;
+	o->k = o->eta + law->sigma;
+	o->u = -law->lambda * o->s - o->k * (layer ? layer : o->s / law->eps);
+	o->dhat_rate = layer ? law->gamma * (fabs(o->s) - law->eps) : 0;
+}

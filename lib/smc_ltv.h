@@ -93,6 +93,16 @@ typedef struct dl_smc_law {
 	char model[16], drive[16]; /* what it was designed for */
 } dl_smc_law;
 
+/* The law at state x (nx) and adaptive bound dhat: s = S x, eta = (alpha1
+ * + alpha2 dhat) / L, k = eta + sigma, u = -lambda s - k sat(s / eps),
+ * with sat(s / eps) = s / eps when layer = 0 and the held sign layer = +-1
+ * otherwise (the hybrid mode of a simulation, lib/drive.h), and the rate
+ * dhat' = gamma (|s| - eps) outside the layer (layer != 0), 0 inside. */
+typedef struct dl_smc_law_out {
+	double s, eta, k, u, dhat_rate;
+} dl_smc_law_out;
+void dl_smc_law_eval(const dl_smc_law *law, const double *x, double dhat, int layer, dl_smc_law_out *o);
+
 /* Read the design stream path into law; *hdr receives its reader (header
  * kept for dl_smc_params_match; dl_reader_free).  DL_EDATA naming the key
  * when it is missing, malformed, or of the wrong size. */
