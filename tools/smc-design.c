@@ -202,8 +202,8 @@ static void write_design(dl_writer *w, const options *o, const dl_ltv *L, const 
 	meta_matrix(w, "smc.S", m, nx, d->S);
 	meta_matrix(w, "smc.SA", m, nx, D->SA);
 	for (int i = 0; i < r; i++) {
-		pr[2 * i] = creal(d->poles[i]);
-		pr[2 * i + 1] = cimag(d->poles[i]);
+		pr[i] = creal(d->poles[i]);  /* column-major r x 2: (re, im) rows */
+		pr[i + r] = cimag(d->poles[i]);
 	}
 	meta_matrix(w, "smc.poles", r, 2, pr);  /* (re, im) per row */
 	for (int i = 0; i < r; i++)

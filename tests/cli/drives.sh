@@ -31,7 +31,7 @@ awk '/^# columns:/ { for (i = 3; i <= NF; i++) if ($i ~ /^Va\[/) k = i - 2 } !/^
 t_ok $? "pid-dc: the voltage stays within [-Vmax, Vmax]"
 
 # usage errors
-t_run "unknown drive" 2 "--drive bogus: unknown drive (torque, dc, pid, pid-dc)" "$S" --drive bogus
+t_run "unknown drive" 2 "--drive bogus: unknown drive (torque, dc, pid, pid-dc, smc, smc-dc)" "$S" --drive bogus
 t_run "a gain key with a drive that has none" 2 "unknown parameter 'Kp': a key of --drive pid pid-dc; this run's drive is torque" "$S" --set Kp=3
 printf 'Kp = 3\n' >"$T_TMP/g.par"
 t_run "a gain key in a file, drive dc" 1 "g.par:1: unknown parameter 'Kp': a key of --drive pid pid-dc; this run's drive is dc" "$S" --drive dc --voltage 3 -p "$T_TMP/g.par"
