@@ -91,7 +91,10 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 		return dl_cli_positive("ref-max", arg, &r->ref_max, 0, e) == 0 ? 1 : -1;
 	case DL_OPT_DESIGN: r->design = arg; return 1;
 	case DL_OPT_END: {
-		int id = r->drive_def ? r->drive_def->id : DL_DRIVE_TORQUE;
+		int id;
+		if (!r->drive_def)
+			return 1;  /* --drive was refused (and reported): nothing to check across */
+		id = r->drive_def->id;
 		if (id != DL_DRIVE_TORQUE && (r->have_torque || r->have_accel || !r->compensate))
 			return dl_err_set(e, DL_EUSAGE, "--torque, --accel and --no-compensation go with --drive torque, not "
 			                  "--drive %s", r->drive_def->name), -1;
@@ -99,15 +102,15 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 			return dl_err_set(e, DL_EUSAGE, "--voltage goes with --drive dc, not --drive %s", r->drive_def->name), -1;
 		if (id == DL_DRIVE_DC && !r->have_voltage)
 			return dl_err_set(e, DL_EUSAGE, "--drive dc needs --voltage V"), -1;
-		if (r->have_ref && !r->drive_def->pid && !r->drive_def->smc)
+		if (r->have_ref && r->drive_def && !r->drive_def->pid && !r->drive_def->smc)
 			return dl_err_set(e, DL_EUSAGE, "--ref-accel and --ref-max go with a controller (--drive pid, pid-dc, "
 			                  "smc, smc-dc), not --drive %s", r->drive_def->name), -1;
-		if (r->design && !r->drive_def->smc)
+		if (r->design && r->drive_def && !r->drive_def->smc)
 			return dl_err_set(e, DL_EUSAGE, "--design goes with --drive smc or smc-dc, not --drive %s",
 			                  r->drive_def->name), -1;
 		if (!r->have_speed_init)
 			r->sim.speed_init = r->ref_start;  /* start on the reference */
-		if (!r->design && r->drive_def->smc)
+		if (!r->design && r->drive_def && r->drive_def->smc)
 			return dl_err_set(e, DL_EUSAGE, "--drive %s needs --design FILE (from smc-design)", r->drive_def->name), -1;
 	}
 		if (r->have_torque && r->have_accel)
