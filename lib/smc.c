@@ -218,7 +218,7 @@ static int cb_rank(int n, int m, int p, const double *B, const double *C, double
 int dl_smc_zeros(dl_mat A, dl_mat B, dl_mat C, double complex *zeros, int *nz, dl_err *e)
 {
 	int code, n, m, p, np, nm, rank, N, ninf = 0, *fin = NULL, count = 0;
-	double *cb = NULL, *sv, *W, *id, *M = NULL, *E, *Mt, *Et, rc;
+	double *cb = NULL, *sv, *W, *id, *M = NULL, *E, *Mt, *Et, rc, anorm;
 	double complex *lam = NULL;
 
 	*nz = 0;
@@ -280,9 +280,14 @@ int dl_smc_zeros(dl_mat A, dl_mat B, dl_mat C, double complex *zeros, int *nz, d
 		}
 	if ((code = dl_eig_pencil(N, M, E, lam, fin, NULL, &ninf, e)))
 		goto out;
+	anorm = dl_mat_fro(n, n, A.v);
 	for (int k = 0; k < N; k++) {
 		double smin, smax;
 		if (!fin[k])
+			continue;
+		/* an infinite eigenvalue that rounding made finite (beta ~ eps): at |z| >> ||A|| the relative
+		 * rank test below cannot tell it from a zero, as [A - zI, B; C, 0] is then ~ z [-I 0; 0 0] */
+		if (cabs(lam[k]) > DL_SMC_ZERO_INF * fmax(anorm, 1))
 			continue;
 		if (p > m) {
 			if ((code = dl_eig_svd_shift(np, nm, Mt, Et, lam[k], &smin, &smax, e)))

@@ -51,7 +51,10 @@
  * = m they are the zeros; for p > m each candidate is kept only if
  * sigma_min of the tall Rosenbrock matrix at z is <= DL_SMC_ZERO_TOL times
  * its sigma_max (lib/eig.h dl_eig_svd_shift), which drops the zeros that
- * the squaring-down added.
+ * the squaring-down added.  Candidates with |z| > DL_SMC_ZERO_INF
+ * max(||A||_F, 1) are dggev's infinite eigenvalues made finite by rounding
+ * (seen on the driveline under the motor: z ~ 7e16 with ||A|| ~ 1e6) and
+ * are dropped: there the relative rank test cannot separate them.
  *
  * Layout: every matrix COLUMN-major (lib/mat.h).
  */
@@ -65,6 +68,7 @@
 #define DL_SMC_RANK_TOL 1e-10  /* sigma_min / sigma_max below this: rank lost (B_N, C B_N) */
 #define DL_SMC_ZERO_TOL 1e-8   /* sigma_min / sigma_max of the tall Rosenbrock matrix at a zero */
 #define DL_SMC_ROW_TOL 1e-10   /* ||G C - S||_F / ||S||_F accepted as S = G C */
+#define DL_SMC_ZERO_INF 1e8    /* a pencil eigenvalue |z| > this ||A||_F is an infinite one rounded finite */
 
 typedef struct dl_smc {
 	int n, m, r;             /* states, inputs, reduced order r = n - m */

@@ -8,7 +8,9 @@
 # 200 rad/s (subcritical), bounds and Floquet check over 20..420 and
 # 20..260 rad/s; the reference ramp 2 rad/s^2 from 0 to the horizon (215 s
 # supercritical, 135 s subcritical: the reference ends 2 % above 1.05
-# res_speed); output at 200 Hz, rtol 1e-7; the voltage-limited runs at
+# res_speed); output at 200 Hz, rtol 1e-7 (the SMC runs with BDF: the
+# layer's gain k/eps, ~3e4 1/s, is the stiffest mode; Adams takes 4x the
+# time for the same numbers); the voltage-limited runs at
 # Vmax = SMC_V; PID II with Kp2 = SMC_KP2 on e2 = delta0 - delta.
 SMC     := out/smc
 SMC_BIN := $(BUILD)/bin
@@ -21,7 +23,7 @@ SMC_RANGE_sub   := --omega-range 20:260 --omega-points 5
 SMC_T_super := 215
 SMC_T_sub   := 135
 SMC_V   := 100
-SMC_KP2 := 100
+SMC_KP2 := 1e4
 SMC_SIM := --rate 200 --rtol 1e-7 --digits 9
 SMC_TOOLS := $(SMC_BIN)/linearize $(SMC_BIN)/fourier-approx $(SMC_BIN)/smc-design
 
@@ -36,10 +38,10 @@ $(foreach c,super-15 super-35,$(eval $(call smc_design,torque,$(word 1,$(subst -
 $(foreach c,super-25 super-35 sub-25,$(eval $(call smc_design,dc,$(word 1,$(subst -, ,$c)),$(word 2,$(subst -, ,$c)))))
 
 # runs: $(SMC)/run-TAG-CASE-dNN.txt; the drive options of each tag
-smc_opts_smc    = --drive smc --design $(SMC)/design-torque-$1-d$2.txt
+smc_opts_smc    = --drive smc --design $(SMC)/design-torque-$1-d$2.txt --method cvode-bdf
 smc_opts_pid    = --drive pid
 smc_opts_pid2   = --drive pid --set Kp2=$(SMC_KP2)
-smc_opts_smcdc  = --drive smc-dc --design $(SMC)/design-dc-$1-d$2.txt --set Vmax=$(SMC_V)
+smc_opts_smcdc  = --drive smc-dc --design $(SMC)/design-dc-$1-d$2.txt --set Vmax=$(SMC_V) --method cvode-bdf
 smc_opts_piddc  = --drive pid-dc --set Vmax=$(SMC_V)
 smc_opts_pid2dc = --drive pid-dc --set Vmax=$(SMC_V) --set Kp2=$(SMC_KP2)
 smc_opts_dc     = --drive dc --voltage $(SMC_V) --set Vmax=$(SMC_V)
