@@ -11,7 +11,7 @@
 # res_speed); output at 200 Hz, rtol 1e-7 (the SMC runs with BDF: the
 # layer's gain k/eps, ~3e4 1/s, is the stiffest mode; Adams takes 4x the
 # time for the same numbers); the voltage-limited runs at
-# Vmax = SMC_V; PID II with Kp2 = SMC_KP2 on e2 = delta0 - delta.
+# Vmax = SMC_V_case_deg; PID II with Kp2 = SMC_KP2 on e2 = delta0 - delta.
 SMC     := out/smc
 SMC_BIN := $(BUILD)/bin
 SMC_PAR_super := datasets/params/supercritical.par
@@ -22,7 +22,16 @@ SMC_RANGE_super := --omega-range 20:420 --omega-points 5
 SMC_RANGE_sub   := --omega-range 20:260 --omega-points 5
 SMC_T_super := 215
 SMC_T_sub   := 135
-SMC_V   := 100
+# the constant voltage follows no ramp: from rest the motor meets the
+# resonance within seconds, and once through it only runs away (thousands of
+# rad/s, each second costlier than the last)
+SMC_T_dc    := 40
+# the supply limit of the voltage runs, per case: between the smallest
+# Vmax of smc-dc (and of the constant voltage) and that of pid-dc
+# (out/tables/smc-vmin.txt), so that the figures show where they differ
+SMC_V_super_25 := 100
+SMC_V_super_35 := 320
+SMC_V_sub_25   := 100
 SMC_KP2 := 1e4
 SMC_SIM := --rate 200 --rtol 1e-7 --digits 9
 SMC_TOOLS := $(SMC_BIN)/linearize $(SMC_BIN)/fourier-approx $(SMC_BIN)/smc-design
@@ -41,16 +50,16 @@ $(foreach c,super-25 super-35 sub-25,$(eval $(call smc_design,dc,$(word 1,$(subs
 smc_opts_smc    = --drive smc --design $(SMC)/design-torque-$1-d$2.txt --method cvode-bdf
 smc_opts_pid    = --drive pid
 smc_opts_pid2   = --drive pid --set Kp2=$(SMC_KP2)
-smc_opts_smcdc  = --drive smc-dc --design $(SMC)/design-dc-$1-d$2.txt --set Vmax=$(SMC_V) --method cvode-bdf
-smc_opts_piddc  = --drive pid-dc --set Vmax=$(SMC_V)
-smc_opts_pid2dc = --drive pid-dc --set Vmax=$(SMC_V) --set Kp2=$(SMC_KP2)
-smc_opts_dc     = --drive dc --voltage $(SMC_V) --set Vmax=$(SMC_V)
+smc_opts_smcdc  = --drive smc-dc --design $(SMC)/design-dc-$1-d$2.txt --set Vmax=$(SMC_V_$1_$2) --method cvode-bdf
+smc_opts_piddc  = --drive pid-dc --set Vmax=$(SMC_V_$1_$2)
+smc_opts_pid2dc = --drive pid-dc --set Vmax=$(SMC_V_$1_$2) --set Kp2=$(SMC_KP2)
+smc_opts_dc     = --drive dc --voltage $(SMC_V_$1_$2) --set Vmax=$(SMC_V_$1_$2)
 smc_deps_smc    = $(SMC)/design-torque-$1-d$2.txt
 smc_deps_smcdc  = $(SMC)/design-dc-$1-d$2.txt
 define smc_run
 $(SMC)/run-$1-$2-d$3.txt: $(SMC_BIN)/simulate $(SMC_PAR_$2) $(call smc_deps_$1,$2,$3)
 	@mkdir -p $$(@D)
-	$(SMC_BIN)/simulate -p $(SMC_PAR_$2) --set delta0_deg=$3 $(call smc_opts_$1,$2,$3) --t-end $(SMC_T_$2) $(SMC_SIM) > $$@
+	$(SMC_BIN)/simulate -p $(SMC_PAR_$2) --set delta0_deg=$3 $(call smc_opts_$1,$2,$3) --t-end $(if $(filter dc,$1),$(SMC_T_dc),$(SMC_T_$2)) $(SMC_SIM) > $$@
 SMC_RUNS += $(SMC)/run-$1-$2-d$3.txt
 endef
 SMC_RUN_LIST := smc:super:15 smc:super:35 pid:super:15 pid:super:35 pid2:super:35 \
@@ -87,12 +96,12 @@ out/tables/smc-compare.txt: $(SMC_RUNS) scripts/smc-stats
 	  scripts/smc-stats -h; scripts/smc-stats $(SMC_RUNS); } > $@
 
 # the smallest Vmax per controller at supercritical 25 and 35 deg (scripts/smc-vmin):
-# bracket [SMC_VLO, SMC_VHI] V, to SMC_VTOL V
+# bracket [SMC_VLO, SMC_VHI] V, bisected in log scale to a ratio SMC_VTOL (+-5 %)
 SMC_VLO := 24
-SMC_VHI := 120
-SMC_VTOL := 3
+SMC_VHI := 960
+SMC_VTOL := 1.1
 define smc_vmin
-$(SMC)/vmin-$1-d$2.txt: $(SMC_BIN)/simulate scripts/smc-vmin scripts/smc-stats $(SMC_PAR_super) $(if $(filter smc-dc,$1),$(SMC)/design-dc-super-d$2.txt)
+$(SMC)/vmin-$1-d$2.txt: $(SMC_BIN)/simulate scripts/smc-vmin $(SMC_PAR_super) $(if $(filter smc-dc,$1),$(SMC)/design-dc-super-d$2.txt)
 	@mkdir -p $$(@D)
 	BIN=$(SMC_BIN) scripts/smc-vmin $1 $2 $(SMC_PAR_super) $(if $(filter smc-dc,$1),$(SMC)/design-dc-super-d$2.txt,-) \
 	  $(SMC_VLO) $(SMC_VHI) $(SMC_VTOL) > $$@
