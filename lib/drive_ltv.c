@@ -85,6 +85,9 @@ int dl_drive_ltv_input(const dl_drive *d, dl_ltv *L, dl_err *e)
 	if (d->def->id != DL_DRIVE_TORQUE && !motor)
 		return dl_err_set(e, DL_EUSAGE, "drive %s: the periodic model takes the input of drive torque or dc",
 		                  d->def->name);
+	if (motor && d->La > 0)
+		return dl_err_set(e, DL_EUSAGE, "motor_La = %g: the periodic model takes the quasi-static motor (eq. 7.16, "
+		                  "motor_La = 0); the armature current would be a state of its own", d->La);
 	if ((code = dl_ltv_set_inputs(L, 1, motor ? "N.m/V" : "1", e)) != DL_OK)
 		return code;
 	B0[0] = motor ? d->kt / d->Ra : 1;  /* the input acts on phi, the first coordinate of every model */

@@ -37,7 +37,8 @@ int dl_drive_ltv(const dl_model *m, double Omega, double Tm, int about_orbit, in
  *           back-EMF and friction damping c_m = k_t k_b / R_a + b_m join
  *           C_11 (eq. 7.19) and B = (k_t / R_a) e_phi (eq. 7.17).
  * L must be the steady-spin system of dl_drive_ltv (its samples, and its
- * Fourier form if held).  Other drives: DL_EUSAGE. */
+ * Fourier form if held).  Other drives, and a motor with L_a > 0 (its
+ * current would be a state): DL_EUSAGE. */
 int dl_drive_ltv_input(const dl_drive *d, dl_ltv *L, dl_err *e);
 /* c_m of the drive (0 but for dc and the motor drives) [N m s/rad]. */
 double dl_drive_input_damping(const dl_drive *d);

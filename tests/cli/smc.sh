@@ -37,6 +37,8 @@ cmp -s "$T_TMP/fn" "$T_TMP/ft"
 t_ok $? "floquet ignores B: the same multipliers with and without"
 t_run "--drive pid is not an input of the periodic model" 2 "--drive pid: want torque or dc" "$B/linearize" -p "$P" --omega 300 --drive pid
 t_run "--drive dc about the orbit: refused" 2 "steady spin only" "$B/linearize" -p "$P" --omega 300 --drive dc --about orbit
+t_run "--drive dc with an armature inductance: refused" 2 "the periodic model takes the quasi-static motor" \
+	"$B/linearize" -p "$P" --omega 300 --drive dc --set motor_La=0.01
 
 # ---- smc-design ----
 "$B/smc-design" --omega-range 100:200 --omega-points 3 "$T_TMP/t.f" >"$T_TMP/des" 2>"$T_TMP/err"
