@@ -2,6 +2,7 @@
 #include "drive.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #define INF INFINITY
@@ -84,6 +85,30 @@ const dl_drive_def *dl_drive_owner(const char *key)
 	return NULL;
 }
 
+/* Where each key's value goes in dl_drive. */
+typedef struct {
+	const char *key;
+	size_t off;
+} field;
+
+static const field motor_fields[] = {
+	{"motor_kt", offsetof(dl_drive, kt)}, {"motor_kb", offsetof(dl_drive, kb)}, {"motor_Ra", offsetof(dl_drive, Ra)},
+	{"motor_La", offsetof(dl_drive, La)}, {"motor_Ka", offsetof(dl_drive, Ka)}, {"motor_J", offsetof(dl_drive, Jm)},
+	{"motor_b", offsetof(dl_drive, bm)},  {"Vmax", offsetof(dl_drive, Vmax)},
+};
+static const field pid_fields[] = {
+	{"Kp", offsetof(dl_drive, Kp)},         {"Ki", offsetof(dl_drive, Ki)},       {"Kd", offsetof(dl_drive, Kd)},
+	{"Kp2", offsetof(dl_drive, Kp2)},       {"Ki2", offsetof(dl_drive, Ki2)},     {"Kd2", offsetof(dl_drive, Kd2)},
+	{"Tmax", offsetof(dl_drive, Tmax)},     {"pid_Tf", offsetof(dl_drive, Tf)},   {"pid_fc", offsetof(dl_drive, fc)},
+	{"pid_zeta", offsetof(dl_drive, zeta)},
+};
+
+static void get(dl_drive *d, const dl_params *p, const field *f, int n)
+{
+	for (int i = 0; i < n; i++)
+		*(double *)((char *)d + f[i].off) = dl_params_get(p, f[i].key);
+}
+
 int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_model *m, double T0, double V,
                   double ref_accel, double ref_max, dl_err *e)
 {
@@ -95,14 +120,7 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 	d->ref_max = ref_max;
 	d->x = (dl_drive_layout){0, -1, -1, -1, -1, -1};
 	if (def->motor) {
-		d->kt = dl_params_get(p, "motor_kt");
-		d->kb = dl_params_get(p, "motor_kb");
-		d->Ra = dl_params_get(p, "motor_Ra");
-		d->La = dl_params_get(p, "motor_La");
-		d->Ka = dl_params_get(p, "motor_Ka");
-		d->Jm = dl_params_get(p, "motor_J");
-		d->bm = dl_params_get(p, "motor_b");
-		d->Vmax = dl_params_get(p, "Vmax");
+		get(d, p, motor_fields, sizeof motor_fields / sizeof motor_fields[0]);
 		m->p.J[0] += d->Jm;
 		if (def->id == DL_DRIVE_DC && !(fabs(V) <= d->Vmax))
 			return dl_err_set(e, DL_EUSAGE, "--voltage %g: above the supply limit Vmax = %g V", V, d->Vmax);
@@ -110,16 +128,7 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 			d->x.ia = d->x.nx++;
 	}
 	if (def->pid) {
-		d->Kp = dl_params_get(p, "Kp");
-		d->Ki = dl_params_get(p, "Ki");
-		d->Kd = dl_params_get(p, "Kd");
-		d->Kp2 = dl_params_get(p, "Kp2");
-		d->Ki2 = dl_params_get(p, "Ki2");
-		d->Kd2 = dl_params_get(p, "Kd2");
-		d->Tmax = dl_params_get(p, "Tmax");
-		d->Tf = dl_params_get(p, "pid_Tf");
-		d->fc = dl_params_get(p, "pid_fc");
-		d->zeta = dl_params_get(p, "pid_zeta");
+		get(d, p, pid_fields, sizeof pid_fields / sizeof pid_fields[0]);
 		d->delta0 = m->p.delta0;
 		d->delta0_rate = m->p.delta0_rate;
 		if ((d->Kp2 != 0 || d->Ki2 != 0 || d->Kd2 != 0) && m->def->ndof != 3)
@@ -140,7 +149,8 @@ int dl_drive_init(dl_drive *d, const dl_drive_def *def, const dl_params *p, dl_m
 			return dl_err_set(e, DL_EUSAGE, "the gain rule gives Kp = %g < 0 (f_c = %g Hz is below what the "
 			                  "plant's own damping gives): raise pid_fc or set Kp", d->Kp, d->fc);
 		d->x.i1 = d->x.nx++;
-		d->x.d1 = d->x.nx++;
+		if (d->Kd != 0)  /* the filter is a state only when its output is used */
+			d->x.d1 = d->x.nx++;
 		d->pid2 = d->Kp2 != 0 || d->Ki2 != 0 || d->Kd2 != 0;
 		if (d->Ki2 != 0)
 			d->x.i2 = d->x.nx++;
@@ -216,7 +226,7 @@ typedef struct {
 static void pid_eval(const dl_drive *d, double t, const double *z, const double *zd, const double *x, pid_sig *s)
 {
 	s->e1 = omega_ref(d, t) - zd[DL_Z_PHI];
-	s->D1 = (s->e1 - x[d->x.d1]) / d->Tf;
+	s->D1 = d->x.d1 >= 0 ? (s->e1 - x[d->x.d1]) / d->Tf : 0;
 	s->e2 = s->de2 = 0;
 	if (d->pid2) {
 		s->e2 = d->delta0 + d->delta0_rate * t - z[DL_Z_DELTA];
@@ -297,7 +307,8 @@ void dl_drive_eval(const dl_drive *d, const dl_drive_mode *mode, double t, const
 		out = mode->sat ? mode->sat * u_limit(d) : s.u;
 		if (xdot) {
 			xdot[d->x.i1] = mode->clamp ? 0 : s.e1;
-			xdot[d->x.d1] = s.D1;
+			if (d->x.d1 >= 0)
+				xdot[d->x.d1] = s.D1;
 			if (d->x.i2 >= 0)
 				xdot[d->x.i2] = mode->clamp ? 0 : s.e2;
 		}
@@ -443,6 +454,8 @@ void dl_drive_header(dl_writer *w, const dl_drive *d)
 	dl_writer_meta_double(w, "Ki", d->Ki);
 	dl_writer_meta_double(w, "Kd", d->Kd);
 	dl_writer_meta_double(w, "pid_Tf", d->Tf);
+	dl_writer_meta_double(w, "pid_fc", d->fc);
+	dl_writer_meta_double(w, "pid_zeta", d->zeta);
 	dl_writer_meta_double(w, "Kp2", d->Kp2);
 	dl_writer_meta_double(w, "Ki2", d->Ki2);
 	dl_writer_meta_double(w, "Kd2", d->Kd2);

@@ -117,8 +117,10 @@ void dl_drive_modes_header(dl_writer *w, const dl_drive_modes_opts *o)
 	dl_writer_meta(w, "solver", "%s", dl_drive_solver_names[o->hill]);
 	if (o->hill)
 		dl_writer_meta(w, "harmonics", "%d", o->H);
-	else
-		dl_writer_meta_double(w, "rtol", o->fo.rtol);
+	else {
+		dl_writer_meta(w, "scheme", "%s", dl_floquet_scheme_name(o->fo.scheme));
+		dl_writer_meta_double(w, "rtol", o->fo.scheme == DL_FLOQ_CVODE ? o->fo.rtol : o->fo.tol);
+	}
 	dl_writer_meta(w, "samples", "%d", o->samples);
 	dl_writer_meta(w, "order", "%d", o->order < 0 ? o->samples / 2 : o->order);
 }
@@ -134,12 +136,16 @@ static int modes_alloc(dl_drive_modes *r, int count, dl_err *e)
 static int floquet_modes(const dl_ltv *L, const dl_floquet_opts *fo, dl_drive_modes *r, dl_err *e)
 {
 	dl_floquet F;
-	int code = dl_floquet_compute(L, fo, &F, e);
+	dl_floquet_opts o = *fo;
+	int code;
+	if (o.nsamp == 0)
+		o.nsamp = dl_floquet_mode_samples(L->omega, DL_FLOQUET_F_MAX_HZ);
+	code = dl_floquet_compute(L, &o, &F, e);
 	r->secs_integ = F.secs_integ;
 	r->secs_eig = F.secs_eig;
 	if (code == DL_OK && (code = modes_alloc(r, F.n2, e)) == DL_OK)
 		for (int k = 0; k < F.n2; k++)
-			r->mode[k] = (dl_drive_ltv_mode){F.lambda[k], cabs(F.mu[k]), F.dominance[k]};
+			r->mode[k] = (dl_natmode){F.lambda[k], cabs(F.mu[k]), F.dominance[k]};
 	dl_floquet_free(&F);
 	return code;
 }
@@ -154,7 +160,7 @@ static int hill_modes(const dl_ltv *L, int H, dl_drive_modes *r, dl_err *e)
 	if (code == DL_OK && (code = modes_alloc(r, R.nphys, e)) == DL_OK)
 		for (int k = 0; k < R.nphys; k++) {
 			double complex lam = R.lambda[R.phys[k]];
-			r->mode[k] = (dl_drive_ltv_mode){lam, exp(creal(lam) * T), R.central[R.phys[k]]};
+			r->mode[k] = (dl_natmode){lam, exp(creal(lam) * T), R.central[R.phys[k]]};
 		}
 	dl_hill_free(&R);
 	return code;

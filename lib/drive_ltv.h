@@ -59,18 +59,18 @@ typedef struct dl_drive_modes_opts {
 	int samples;             /* of the system per period, >= 2 */
 	int order;               /* Fourier order kept, <= samples / 2; -1: samples / 2 */
 	int hill, H;             /* Hill's method with harmonics 0..H instead of Floquet's */
-	dl_floquet_opts fo;      /* Floquet's; fo.nsamp > 0 (the caller's choice per point) */
+	dl_floquet_opts fo;      /* Floquet's; fo.nsamp 0: dl_floquet_mode_samples at the point's speed */
 } dl_drive_modes_opts;
 
-typedef struct dl_drive_ltv_mode {
+typedef struct dl_natmode {
 	double _Complex lambda;  /* exponent [1/s]: Floquet's branch, or Hill's physical one */
 	double abs_mu;           /* |multiplier| over the period; Hill: exp(Re lambda T) */
 	double weight;           /* Floquet's dominance of the mode's harmonic, Hill's central share */
-} dl_drive_ltv_mode;
+} dl_natmode;
 
 typedef struct dl_drive_modes {
 	int count;
-	dl_drive_ltv_mode *mode;     /* count of them, in the solver's order (by Im, then Re lambda) */
+	dl_natmode *mode;     /* count of them, in the solver's order (by Im, then Re lambda) */
 	double secs_build, secs_integ, secs_eig;  /* wall time: system and Fourier form, integration, eigen */
 } dl_drive_modes;
 
@@ -85,8 +85,9 @@ void dl_drive_modes_opts_default(dl_drive_modes_opts *o);
 
 /* The solvers by name, index = hill: "floquet", "hill", NULL. */
 extern const char *const dl_drive_solver_names[];
-/* Header lines of o: about, solver, harmonics (Hill) or rtol (Floquet),
- * samples, order (the one used when o->order is -1). */
+/* Header lines of o: about, solver, harmonics (Hill) or scheme and rtol
+ * (Floquet: the scheme's own tolerance), samples, order (the one used when
+ * o->order is -1). */
 void dl_drive_modes_header(dl_writer *w, const dl_drive_modes_opts *o);
 
 /* The modes of m at mean input speed Omega (drive torque Dg Omega - T_Lc

@@ -13,6 +13,7 @@
  *   dl_eig_pencil   A v = lambda B v            dggev, right vectors;
  *                   lambda = alpha / beta only when beta is not ~0
  *   dl_eig_det      det A                       dgetrf
+ *   dl_eig_logdet   log|det A| and its sign     dgetrf (no under/overflow)
  *   dl_eig_solve    A X = B in place            dgetrf + dgetrs, no malloc
  *   dl_eig_symmetric  eigenvalues of A = A'     dsyev, ascending
  *   dl_eig_svd      singular values             dgesvd, descending
@@ -26,6 +27,14 @@
  * when |lambda| exceeds ||A|| / (DL_EIG_INF_TOL eps ||B||): beyond that a
  * backward-stable result cannot tell it from infinity.  Such entries get
  * finite[j] = 0 and lambda[j] = INFINITY (real part), never alpha/0.
+ *
+ * Singular pencils: when det(A - lambda B) vanishes for every lambda (a
+ * common null vector of A and B, all-zero coefficients), QZ returns a pair
+ * with alpha = beta = 0.  dl_eig_pencil refuses the pencil (DL_ENUM) when
+ * some pair has |alpha| <= n DL_EIG_INF_TOL eps ||A||_F and |beta| <=
+ * n DL_EIG_INF_TOL eps ||B||_F: QZ is backward stable with an error of a
+ * modest multiple of n eps ||.||, so such a pair is that of an exactly
+ * singular pencil within rounding.  Inf or NaN entries are refused too.
  */
 #ifndef DL_EIG_H
 #define DL_EIG_H
@@ -44,13 +53,20 @@ int dl_eig_general(int n, const double *A, double _Complex *w, double _Complex *
  * lambda[j] finite when finite[j] = 1 (see the rule above), V as for
  * dl_eig_general (may be NULL).  *ninf (may be NULL) receives the count of
  * infinite ones.  DL_ENUM when dggev fails (INFO > 0: QZ iteration failed,
- * or INFO = n+1, n+2: dhgeqz or dtgevc failed). */
+ * or INFO = n+1, n+2: dhgeqz or dtgevc failed), when the pencil is singular
+ * or has a non-finite entry (above). */
 int dl_eig_pencil(int n, const double *A, const double *B, double _Complex *lambda, int *finite,
                   double _Complex *V, int *ninf, dl_err *e);
 
 /* Determinant of A (n x n, not modified) by LU with partial pivoting.
  * Returns DL_OK (det 0 for an exactly singular A) or DL_ENOMEM. */
 int dl_eig_det(int n, const double *A, double *det, dl_err *e);
+
+/* log|det A| and sign (+1, -1; 0 with -INFINITY for an exactly singular A)
+ * from the same LU: sum of log|u_ii|, for determinants outside the range
+ * of a double (monodromies of strongly damped systems).  DL_OK or
+ * DL_ENOMEM. */
+int dl_eig_logdet(int n, const double *A, double *logabs, int *sign, dl_err *e);
 
 /* Solve A X = B for X: A n x n overwritten by its LU factors, B n x nrhs
  * (leading dimension n) overwritten by X, ipiv n ints of scratch.  For the

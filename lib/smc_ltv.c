@@ -210,8 +210,9 @@ int dl_smc_params_from(const dl_reader *r, dl_params *p, dl_err *e)
 		if (header_value(r, p, i, &v) != 0)
 			return dl_err_set(e, DL_EDATA, "%s: header has no number for parameter %s (a stream of linearize "
 			                  "carries every parameter)", dl_reader_name(r), p->spec[i].key);
-		p->val[i] = v;
-		snprintf(p->from[i], sizeof p->from[i], "%s", dl_reader_name(r));
+		/* "derived" (NAN) is the default of an optional key: nothing to set */
+		if (!isnan(v) && dl_params_set(p, p->spec[i].key, v, dl_reader_name(r), e) != DL_OK)
+			return e ? e->code : DL_EDATA;
 	}
 	return DL_OK;
 }

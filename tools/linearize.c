@@ -208,7 +208,13 @@ static int driveline(const options *o, dl_ltv *L, dl_writer **wp, dl_err *e)
 		dl_writer_meta(w, "coordinates", "%s", coords);
 	}
 	if (o->drive) {
+		dl_param_table t[2];
+		int nt = dl_drive_param_tables(o->drive, t);
 		dl_writer_meta(w, "drive", "%s", o->drive->name);
+		/* the drive's keys (dl_setup_write_header leaves them to the drive): a design checks them */
+		for (int k = 0; k < nt; k++)
+			for (int j = 0; j < t[k].n; j++)
+				dl_writer_meta_double(w, t[k].spec[j].key, dl_params_get(&p, t[k].spec[j].key));
 		dl_writer_meta(w, "input", "%s", o->drive->id == DL_DRIVE_DC ? "Va - V0 [V]: the motor voltage's deviation"
 		                                                            : "Tm - torque [N m]: the torque's deviation");
 		dl_writer_meta_double(w, "input_ref", dl_drive_input_ref(&dr, d.Tm, o->omega));

@@ -6,7 +6,8 @@
  *   natfreq [--model 2dof|3dof] [-p FILE]... [--set key=value]...
  *           --sweep delta0|omega --from A --to B [--points N]
  *           [--omega W] [--about steady|orbit] [--samples N]
- *           [--solver floquet|hill] [-H N] [--mode-samples N] [--rtol R]
+ *           [--solver floquet|hill] [-H N] [--mode-samples N]
+ *           [--scheme gauss|cvode] [--rtol R]
  *           [--digits N] [--progress] [-o FILE]
  *
  * The maths: at each point the system of linearize (steady spin q0 =
@@ -46,7 +47,7 @@ typedef struct {
 	int have_sweep, have_from, have_to, progress, digits;
 	double from, to, omega;
 	long points;
-	dl_drive_modes_opts mo; /* mo.fo.nsamp 0: chosen per point */
+	dl_drive_modes_opts mo; /* mo.fo.nsamp 0: chosen per point (lib/floquet's rule) */
 	const char *out;
 } options;
 
@@ -87,7 +88,9 @@ static void usage(FILE *f)
 	        "  --solver floquet|hill   monodromy (default) or Hill's method\n"
 	        "  -H N                    Hill's highest harmonic (default 8)\n"
 	        "  --mode-samples N        Floquet mode samples, power of 2 (default: 64, more at low speed)\n"
-	        "  --rtol R                Floquet integrator tolerance (default 1e-13)\n"
+	        "  --scheme gauss|cvode    Floquet monodromy: Gauss-Legendre (default) or CVODE (the reference)\n"
+	        "  --rtol R                Floquet tolerance (gauss: estimated error of Phi(T), default 1e-12;\n"
+	        "                          cvode: rtol, default 1e-13)\n"
 	        "  --digits N              significant digits (default 17)\n"
 	        "  --progress              progress on stderr\n"
 	        "  -o, --output FILE       write FILE instead of stdout\n"
@@ -95,7 +98,7 @@ static void usage(FILE *f)
 }
 
 enum { O_ORDER = 256, O_SWEEP, O_FROM, O_TO, O_POINTS, O_OMEGA, O_ABOUT, O_SAMPLES, O_SOLVER, O_MSAMP, O_RTOL,
-       O_DIGITS, O_PROGRESS };
+       O_DIGITS, O_PROGRESS, O_SCHEME };
 
 static const char *const sweep_names[] = {"delta0", "omega", NULL};
 
@@ -148,6 +151,12 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 			return -1;
 		if (!(o->mo.fo.rtol >= DL_RTOL_MIN && o->mo.fo.rtol < MAX_RTOL))
 			return dl_err_set(e, DL_EUSAGE, "--rtol %s: want %g .. %g", arg, DL_RTOL_MIN, MAX_RTOL), -1;
+		o->mo.fo.tol = o->mo.fo.rtol;   /* each scheme reads its own */
+		return 1;
+	case O_SCHEME:
+		if (dl_cli_choice("scheme", arg, dl_floquet_scheme_names, &r, e) != 0)
+			return -1;
+		o->mo.fo.scheme = (dl_floquet_scheme)r;
 		return 1;
 	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
 	case O_PROGRESS: o->progress = 1; return 1;
@@ -157,20 +166,11 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 	return 0;
 }
 
-/* Floquet mode samples resolving harmonics up to 200 Hz at speed W: the
- * branch rule sees |k| < nsamp/2 of 2 W (as scripts/ch4-sweep). */
-static int mode_samples(double W)
-{
-	int ns = 64;
-	while (ns * W < 2513 && ns < 1 << 16)
-		ns *= 2;
-	return ns;
-}
-
 static const struct option longopts[] = {
 	DL_SETUP_LONGOPTS, {"sweep", 1, 0, O_SWEEP}, {"from", 1, 0, O_FROM}, {"to", 1, 0, O_TO},
 	{"points", 1, 0, O_POINTS}, {"omega", 1, 0, O_OMEGA}, {"about", 1, 0, O_ABOUT}, {"samples", 1, 0, O_SAMPLES},
 	{"order", 1, 0, O_ORDER}, {"solver", 1, 0, O_SOLVER}, {"mode-samples", 1, 0, O_MSAMP}, {"rtol", 1, 0, O_RTOL},
+	{"scheme", 1, 0, O_SCHEME},
 	{"digits", 1, 0, O_DIGITS}, {"progress", 0, 0, O_PROGRESS}, {"output", 1, 0, 'o'}, DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 static const dl_cli_def cli = {"p:s:o:H:", longopts, usage, 0, 0, NULL, NULL};
 
@@ -213,12 +213,9 @@ int main(int argc, char **argv)
 		double x = o.points == 1 ? o.from : o.from + (o.to - o.from) * i / (o.points - 1);
 		double d0 = o.sweep_omega ? m.p.delta0 * 180 / M_PI : x, W = o.sweep_omega ? x : o.omega;
 		dl_model mi = m;
-		dl_drive_modes_opts mo = o.mo;
 		dl_drive_modes r;
 		mi.p.delta0 = d0 * M_PI / 180;
-		if (mo.fo.nsamp == 0)
-			mo.fo.nsamp = mode_samples(W);
-		code = dl_drive_modes_at(&mi, W, &mo, &r, &e);
+		code = dl_drive_modes_at(&mi, W, &o.mo, &r, &e);
 		t_build += r.secs_build;
 		t_integ += r.secs_integ;
 		t_eig += r.secs_eig;
