@@ -22,7 +22,7 @@ static double drive_torque(const rhs_ctx *c, double t, const double *q, const do
 	dl_drive_out o;
 	if (!c->drive)
 		return c->Tm;
-	if (c->drive->pid2) {
+	if (c->drive->pid2 || c->drive->def->smc) {
 		dl_model_full(c->m, t, q, qd, z, zd);
 	} else {  /* only the input speed is used: skip the full coordinates */
 		z[DL_Z_PHI] = q[0];

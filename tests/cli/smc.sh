@@ -80,6 +80,17 @@ t_ok $? "smc: columns s and eta after the drive's"
 awk '/^# columns:/ { for (i = 3; i <= NF; i++) { c = $i; sub(/\[.*/, "", c); k[c] = i - 2 } }
      !/^#/ { e = $k["err"]; if (e < 0) e = -e; if (e > m) m = e } END { exit !(m < 0.05) }' "$T_TMP/run"
 t_ok $? "smc tracks the ramp: |Omega_ref - dphi| < 0.05 rad/s over 3 s"
+# s in the output is S x of the output's own columns: x = (phi - t^2, delta - delta0, twist - twist0,
+# dphi - 2 t, ddelta, dtwist) on the 2 rad/s^2 ramp (twist0 = 0 here): the law sees the full state
+awk -v S="$(meta "$T_TMP/design.txt" smc.S)" 'BEGIN { split(S, w, " ") }
+     /^# delta0_deg = / { d0 = $4 * atan2(0, -1) / 180 }
+     /^# columns:/ { for (i = 3; i <= NF; i++) { c = $i; sub(/\[.*/, "", c); k[c] = i - 2 } }
+     !/^#/ && NF { t = $1; x[1] = $k["phi"] - t * t; x[2] = $k["delta"] - d0; x[3] = $k["twist"]
+       x[4] = $k["dphi"] - 2 * t; x[5] = $k["ddelta"]; x[6] = $k["dtwist"]
+       s = 0; for (j = 1; j <= 6; j++) s += w[j] * x[j]
+       d = s - $k["s"]; if (d < 0) d = -d; sc = $k["s"] < 0 ? -$k["s"] : $k["s"]; if (d > 1e-9 * (sc > 1e-3 ? sc : 1e-3)) bad = 1; n++ }
+     END { exit bad || !n }' "$T_TMP/run"
+t_ok $? "smc: the column s is S x of the run's own state (the law sees delta and the twist)"
 "$B/simulate" -p "$P" --drive pid --t-end 0.1 --rate 100 | grep '^# columns:' >"$T_TMP/cp"
 ! grep -q ' s\[' "$T_TMP/cp" && [ "$(wc -w <"$T_TMP/cp")" = 28 ]
 t_ok $? "other drives: no s, eta columns (26 columns as before)"
