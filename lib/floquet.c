@@ -88,8 +88,10 @@ static int rhs(double t, const double *y, double *yd, void *user)
 	return 0;
 }
 
-/* tr A(t) = -tr(M^-1 C) at t; -1 when M(t) is singular. */
-static int trace_at(const dl_ltv *L, double t, double *ent, double *Mc, double *Cc, int *ipiv, double *tr)
+/* tr A(t) = -tr(M^-1 C) at t, and sign and log|.| of det M(t) from the
+ * same LU; -1 when M(t) is singular. */
+static int trace_at(const dl_ltv *L, double t, double *ent, double *Mc, double *Cc, int *ipiv, double *tr,
+                    int *dsign, double *dlog)
 {
 	int n = L->n;
 	dl_ltv_eval(L, t, ent);
@@ -101,10 +103,20 @@ static int trace_at(const dl_ltv *L, double t, double *ent, double *Mc, double *
 	if (dl_eig_solve(n, n, Mc, Cc, ipiv) != 0)
 		return -1;
 	*tr = 0;
-	for (int i = 0; i < n; i++)
+	*dsign = 1;
+	*dlog = 0;
+	for (int i = 0; i < n; i++) {
+		double u = Mc[i + i * n];  /* LU's diagonal; ipiv[i] != i + 1 is a row swap */
 		*tr -= Cc[i + i * n];
+		*dsign *= (u < 0 ? -1 : 1) * (ipiv[i] != i + 1 ? -1 : 1);
+		*dlog += log(fabs(u));
+	}
 	return 0;
 }
+
+/* det M(t) this far below its largest on the grid (relative, in log) is
+ * singular to working precision. */
+#define DET_LOG_FLOOR (-30.0)
 
 int dl_floquet_trace_integral(const dl_ltv *L, double *val, dl_err *e)
 {
@@ -120,13 +132,32 @@ int dl_floquet_trace_integral(const dl_ltv *L, double *val, dl_err *e)
 	}
 	/* Periodic trapezoid on m points, m doubling (reusing the old points)
 	 * until two estimates agree to a few ulps or m = 2^16. */
+	int sign0 = 0, dsign;
+	double dlog, dmax = -HUGE_VAL, dmin = HUGE_VAL, tmin = 0;
 	for (long m = 16, have = 0; m <= 65536; m *= 2) {
 		for (long j = have ? 1 : 0; j < m; j += have ? 2 : 1) {
-			if (trace_at(L, T * j / m, ent, ent + DL_LTV_NENT(n), ent + DL_LTV_NENT(n) + n * n, ipiv, &tr) != 0) {
-				code = dl_err_set(e, DL_ENUM, "M(t) is singular at t = %.9g (mass matrix must be invertible)", T * j / m);
+			double t = T * j / m;
+			if (trace_at(L, t, ent, ent + DL_LTV_NENT(n), ent + DL_LTV_NENT(n) + n * n, ipiv, &tr, &dsign, &dlog) != 0) {
+				code = dl_err_set(e, DL_ENUM, "M(t) is singular at t = %.9g (mass matrix must be invertible)", t);
 				goto out;
 			}
+			/* det M(t) is continuous: a change of sign means a zero in between */
+			if (!sign0)
+				sign0 = dsign;
+			else if (dsign != sign0) {
+				code = dl_err_set(e, DL_ENUM, "M(t) is singular within the period: det M(t) changes sign by t = %.9g "
+				                  "(of T = %.9g; the mass matrix must stay invertible)", t, T);
+				goto out;
+			}
+			dmax = fmax(dmax, dlog);
+			if (dlog < dmin)
+				dmin = dlog, tmin = t;
 			sum += tr;
+		}
+		if (dmin - dmax < DET_LOG_FLOOR) {
+			code = dl_err_set(e, DL_ENUM, "M(t) is singular to working precision near t = %.9g: |det M| is e^%.0f "
+			                  "of its largest over the period", tmin, dmin - dmax);
+			goto out;
 		}
 		have = 1;
 		*val = sum * T / m;

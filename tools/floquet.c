@@ -157,7 +157,7 @@ int main(int argc, char **argv)
 	nfixed = o.nfixed + nhdr;
 	if ((code = dl_floquet_compute(&L, &o.fo, &F, &e)) != DL_OK) {
 		dl_err_prefix(&e, "%s: monodromy over T = %.9g s", dl_reader_name(L.hdr), F.T);
-		if (code == DL_ENUM)
+		if (code == DL_ENUM && strstr(e.msg, "integrator ("))  /* not for a singular M(t) */
 			snprintf(e.msg + strlen(e.msg), sizeof e.msg - strlen(e.msg), " (try --method cvode-bdf, --scheme gauss or a looser --rtol)");
 		goto out;
 	}

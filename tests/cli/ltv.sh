@@ -53,6 +53,15 @@ near "$h" "$m1" 1e-9; t_ok $? "Hill's max |exp(lambda T)| = $h matches floquet"
 near "$(t_col "$T_TMP/cmp" max_abs_err | tail -1)" 0 1e-9; t_ok $? "comparison table converges"
 "$B/harmonic-balance" -H 1 "$T_TMP/f.ltv" >/dev/null 2>"$T_TMP/warn"
 grep -q "too small" "$T_TMP/warn"; t_ok $? "H = 1 warns: too small"
+# a mass matrix singular within the period (M = cos 2t): said, with where, and no integrator hint
+awk 'BEGIN { pi = atan2(0, -1); print "# ltv = samples"; print "# ndof = 1"; print "# omega = 2";
+	print "# columns: t M_1_1 C_1_1 K_1_1 f_1"; for (j = 0; j < 16; j++) { t = j * pi / 16; printf "%.17g %.17g 0 1 0\n", t, cos(2 * t) } }' >"$T_TMP/mc.ltv"
+for s in gauss cvode; do
+	t_run "floquet --scheme $s: M = cos 2t is singular within the period: exit 3, said" 3 "M(t) is singular within the period" \
+		"$B/floquet" --scheme $s "$T_TMP/mc.ltv"
+	! grep -q "try --method" "$T_TMP/err"
+	t_ok $? "... without the integrator hint"
+done
 # determinism: timings go to stderr behind --timings, never into the stream
 "$B/floquet" "$T_TMP/f.ltv" >"$T_TMP/d1" && "$B/floquet" --timings "$T_TMP/f.ltv" >"$T_TMP/d2" 2>"$T_TMP/dt" \
 	&& cmp -s "$T_TMP/d1" "$T_TMP/d2" && grep -q '^floquet: time: integration' "$T_TMP/dt"
