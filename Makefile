@@ -6,7 +6,10 @@
 #   make figures    every figure of docs/ (long: minutes to hours)
 #   make tables     every table of docs/
 #   make bench      benchmarks against the SciPy peers
+#   make bench-experiments  wall and CPU time of every experiment from scratch
+#   make scaling    200 x 200 stability map, 1000-point Campbell diagram
 #   make install    PREFIX=/usr/local DESTDIR=
+# The experiments write to $(OUT) (default out; mk/common.mk).
 include config.mk
 
 .DELETE_ON_ERROR:
@@ -56,8 +59,6 @@ $(BUILD)/tests/unit/testmodel.o: tests/testmodel.c tests/testmodel.h lib/setup.h
 $(BUILD)/tests/unit/%.o: tests/unit/%.c
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS_ALL) -Itests $(CFLAGS_ALL) -MMD -MP -c $< -o $@
-# tap.c is not a test program
-TESTS := $(filter-out $(BUILD)/tests/tap,$(TESTS))
 
 # The whole suite: plain build, then the same under AddressSanitizer and
 # UndefinedBehaviorSanitizer.  TAP through prove.
@@ -65,16 +66,17 @@ check: all tests
 	$(MAKE) BUILD=$(BUILD)/san SAN=1 all tests
 	tests/run $(BUILD) $(BUILD)/san
 
-# headline: see mk/headline.mk
-
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1
 	install -m 755 $(TOOLS) $(DESTDIR)$(PREFIX)/bin
 	for m in docs/man/*.1; do [ -f "$$m" ] && install -m 644 "$$m" $(DESTDIR)$(PREFIX)/share/man/man1; done; true
 
 clean:
-	rm -rf build
+	rm -rf $(BUILD)
 
-.PHONY: all tests check headline install clean figures tables bench
+.PHONY: all tests check install clean figures tables bench
 -include $(DEPS)
--include mk/*.mk
+# the experiments and benchmarks, in this order: common.mk first (the
+# shared names), ch3.mk before the files that read its runs
+include mk/common.mk mk/ch3.mk mk/ch3-freq.mk mk/ch4.mk mk/critical.mk mk/sommerfeld.mk \
+        mk/headline.mk mk/scaling.mk mk/bench.mk mk/ltv.mk mk/stft.mk

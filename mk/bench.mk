@@ -5,6 +5,12 @@ $(BUILD)/bench/rhs_floor: bench/rhs_floor.c $(LIBDL)
 	$(CC) $(CPPFLAGS_ALL) $(CFLAGS_ALL) $< $(LIBDL) $(LDLIBS_ALL) -o $@
 
 bench-sim: all $(BUILD)/bench/rhs_floor
-	BIN=$(BUILD)/bin FLOOR=$(BUILD)/bench/rhs_floor bench/sim_bench.sh | tee out/bench-sim.txt
+	@mkdir -p $(OUT)
+	BIN=$(BUILD)/bin FLOOR=$(BUILD)/bench/rhs_floor bench/sim_bench.sh | tee $(OUT)/bench-sim.txt
 bench: bench-sim
-.PHONY: bench-sim
+
+# the time budget of the experiments (scripts/bench-experiments): every
+# group from scratch in $(BUILD)/bench-out, the table in $(OUT)
+bench-experiments: all
+	MAKE='$(MAKE) BUILD=$(BUILD)' OUT=$(BUILD)/bench-out scripts/bench-experiments -o $(OUT)/bench-experiments.txt
+.PHONY: bench-sim bench-experiments

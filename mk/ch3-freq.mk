@@ -1,6 +1,6 @@
 # mk/ch3-freq.mk: seed Tables 3.3, 3.4 (first lateral and torsional
 # critical-frequency peaks) and the spectrograms Figs. 3.32-3.46 (3-DOF) and
-# 3.61-3.72 (2-DOF), from the simulate runs of mk/ch3.mk ($(CF_RUN)/*.txt).
+# 3.61-3.72 (2-DOF), from the simulate runs of mk/ch3.mk ($(RUN)/*.txt).
 # Every spectrogram, ridge overlay and peak extraction is its own make job:
 #   out/ch3/spec/<run>-<col>.txt   stft of twist or deltah (dB psd)
 #   out/ch3/freq/<run>-tor.txt     ridges --summary median: torsional peak
@@ -8,57 +8,53 @@
 #   out/ch3/freq/<run>-ridge.txt   per-frame torsional ridge, 2x/4x lines
 # The rule and its reasons: docs/ch3-frequencies.md.
 #   make -j2 table-3.3 table-3.4 figures-spec
-# (read before mk/ch3.mk: its RUN, FIG, cf_num are not yet defined here)
-CF_RUN  := out/ch3/run
-CF_FIG  := out/figures
-CF_SPEC := out/ch3/spec
-CF_FREQ := out/ch3/freq
+# RUN, FIG, TABLES, GP, PARS, field, twodof: mk/common.mk.
+CF_SPEC := $(OUT)/ch3/spec
+CF_FREQ := $(OUT)/ch3/freq
 # seed resolution: hann, 2048 points at 1 kHz (0.488 Hz bins); hop 512 (0.512 s)
 CF_STFT := --nperseg 2048 --noverlap 1536 --db --digits 7
-# natural frequencies at delta0 -> 0 (Hz): torsional f_t0, lateral f_l0
-CF_FT0_super := 127.6
-CF_FT0_sub   := 77.7
-CF_FL0_super := 34.4
-CF_FL0_sub   := 153.6
-# bands f0/2 .. 1.05 f0 (the frequencies only fall with delta0; the half
-# keeps out the 1x line and, for torsion, the 4x line and the lateral mode)
-cf_band = $(shell awk 'BEGIN { printf "%g:%g", $1 / 2, 1.05 * $1 }')
-CF_TOR_super := $(call cf_band,$(CF_FT0_super))
-CF_TOR_sub   := $(call cf_band,$(CF_FT0_sub))
-CF_LAT_super := $(call cf_band,$(CF_FL0_super))
-CF_LAT_sub   := $(call cf_band,$(CF_FL0_sub))
+# Natural frequencies at delta0 -> 0 (Hz), per case: torsional f_t0 and
+# lateral f_l0 from natfreq (scripts/ch3-f0; 0.1 Hz, a fifth of a bin).
+# Bands f0/2 .. 1.05 f0 (the frequencies only fall with delta0; the half
+# keeps out the 1x line and, for torsion, the 4x line and the lateral mode):
+# $(call cf_band,RUN,torsional|lateral) in a recipe.
+CF_F0 := $(CF_FREQ)/f0-super.txt $(CF_FREQ)/f0-sub.txt
+$(CF_FREQ)/f0-%.txt: $(BUILD)/bin/natfreq scripts/ch3-f0 $(PARS)
+	@mkdir -p $(@D)
+	BIN=$(BUILD)/bin scripts/ch3-f0 $(PAR_$*) > $@.tmp && mv $@.tmp $@
+cf_band = $$(awk '$$1 == "$2" { printf "%g:%g", $$3 / 2, 1.05 * $$3 }' $(CF_FREQ)/f0-$(call cf_case,$1).txt)
 # the captured steady part: the last CF_LAST seconds of each run
 CF_LAST := 20
 cf_case = $(firstword $(subst -, ,$1))
-cf_num  = $(word 1,$(subst :, ,$1))
-cf_run  = $(word 2,$(subst :, ,$1))
+cf_num  = $(call field,$1,1)
+cf_run  = $(call field,$1,2)
 
-$(CF_SPEC)/%-twist.txt: $(CF_RUN)/%.txt $(BUILD)/bin/stft
+$(CF_SPEC)/%-twist.txt: $(RUN)/%.txt $(BUILD)/bin/stft
 	@mkdir -p $(@D)
 	$(BUILD)/bin/stft -c twist $(CF_STFT) -o $@ $<
-$(CF_SPEC)/%-deltah.txt: $(CF_RUN)/%.txt $(BUILD)/bin/stft
+$(CF_SPEC)/%-deltah.txt: $(RUN)/%.txt $(BUILD)/bin/stft
 	@mkdir -p $(@D)
 	$(BUILD)/bin/stft -c deltah $(CF_STFT) -o $@ $<
-$(CF_FREQ)/%-tor.txt: $(CF_SPEC)/%-twist.txt $(CF_RUN)/%.txt $(BUILD)/bin/ridges
+$(CF_FREQ)/%-tor.txt: $(CF_SPEC)/%-twist.txt $(RUN)/%.txt $(BUILD)/bin/ridges $(CF_F0)
 	@mkdir -p $(@D)
-	$(BUILD)/bin/ridges --band $(CF_TOR_$(call cf_case,$*)) --speed $(CF_RUN)/$*.txt --speed-col dthetaL \
+	$(BUILD)/bin/ridges --band $(call cf_band,$*,torsional) --speed $(RUN)/$*.txt --speed-col dthetaL \
 	  --orders 2,4 --summary median --last $(CF_LAST) -o $@ $<
-$(CF_FREQ)/%-lat.txt: $(CF_SPEC)/%-deltah.txt $(CF_RUN)/%.txt $(BUILD)/bin/ridges
+$(CF_FREQ)/%-lat.txt: $(CF_SPEC)/%-deltah.txt $(RUN)/%.txt $(BUILD)/bin/ridges $(CF_F0)
 	@mkdir -p $(@D)
-	$(BUILD)/bin/ridges --band $(CF_LAT_$(call cf_case,$*)) --speed $(CF_RUN)/$*.txt --speed-col dthetaL \
+	$(BUILD)/bin/ridges --band $(call cf_band,$*,lateral) --speed $(RUN)/$*.txt --speed-col dthetaL \
 	  --orders 2,4,6,8 --summary max -o $@ $<
-$(CF_FREQ)/%-ridge.txt: $(CF_SPEC)/%-twist.txt $(CF_RUN)/%.txt $(BUILD)/bin/ridges
+$(CF_FREQ)/%-ridge.txt: $(CF_SPEC)/%-twist.txt $(RUN)/%.txt $(BUILD)/bin/ridges $(CF_F0)
 	@mkdir -p $(@D)
-	$(BUILD)/bin/ridges --band $(CF_TOR_$(call cf_case,$*)) --speed $(CF_RUN)/$*.txt --speed-col dthetaL \
+	$(BUILD)/bin/ridges --band $(call cf_band,$*,torsional) --speed $(RUN)/$*.txt --speed-col dthetaL \
 	  --orders 2,4 --digits 7 -o $@ $<
 
 CF_D := 15 20 25 30 35 40
 CF_33 := $(foreach c,super sub,$(foreach d,$(CF_D),$(CF_FREQ)/$c-3dof-d$d-tor.txt $(CF_FREQ)/$c-3dof-d$d-lat.txt))
 CF_34 := $(foreach c,super sub,$(foreach d,$(CF_D),$(CF_FREQ)/$c-2dof-d$d-tor.txt))
-out/tables/table-3.3.txt: $(CF_33) scripts/ch3-freq-table
+$(TABLES)/table-3.3.txt: $(CF_33) scripts/ch3-freq-table
 	@mkdir -p $(@D)
 	scripts/ch3-freq-table 3.3 $(CF_33) > $@
-out/tables/table-3.4.txt: $(CF_34) scripts/ch3-freq-table
+$(TABLES)/table-3.4.txt: $(CF_34) scripts/ch3-freq-table
 	@mkdir -p $(@D)
 	scripts/ch3-freq-table 3.4 $(CF_34) > $@
 
@@ -75,16 +71,16 @@ CF_FIGS := \
 
 # 3-DOF: deltah and twist panels; 2-DOF (no lateral motion): twist only
 define cf_fig
-$(CF_FIG)/fig-$(call cf_num,$1).png: $(if $(findstring -2dof-,$(call cf_run,$1)),,$(CF_SPEC)/$(call cf_run,$1)-deltah.txt) \
+$(FIG)/fig-$(call cf_num,$1).png: $(if $(findstring -2dof-,$(call cf_run,$1)),,$(CF_SPEC)/$(call cf_run,$1)-deltah.txt) \
   $(CF_SPEC)/$(call cf_run,$1)-twist.txt $(CF_FREQ)/$(call cf_run,$1)-ridge.txt plots/spectrogram.gp
-	@mkdir -p $(CF_FIG)
-	gnuplot -e "pre='$(CF_SPEC)/$(call cf_run,$1)'; rdg='$(CF_FREQ)/$(call cf_run,$1)-ridge.txt'; out='$$@'; twodof=$(if $(findstring -2dof-,$(call cf_run,$1)),1,0); ttl='Fig. $(call cf_num,$1): $(call cf_run,$1)'" plots/spectrogram.gp
-CF_PNG += $(CF_FIG)/fig-$(call cf_num,$1).png
+	@mkdir -p $(FIG)
+	$(GP) -e "pre='$(CF_SPEC)/$(call cf_run,$1)'; rdg='$(CF_FREQ)/$(call cf_run,$1)-ridge.txt'; out='$$@'; twodof=$(call twodof,$(call cf_run,$1)); ttl='Fig. $(call cf_num,$1): $(call cf_run,$1)'" plots/spectrogram.gp
+CF_PNG += $(FIG)/fig-$(call cf_num,$1).png
 endef
 $(foreach f,$(CF_FIGS),$(eval $(call cf_fig,$f)))
 
-table-3.3: out/tables/table-3.3.txt
-table-3.4: out/tables/table-3.4.txt
+table-3.3: $(TABLES)/table-3.3.txt
+table-3.4: $(TABLES)/table-3.4.txt
 figures-spec: $(CF_PNG)
 tables: table-3.3 table-3.4
 figures: figures-spec
@@ -92,9 +88,9 @@ figures: figures-spec
 .SECONDARY: $(foreach f,$(CF_FIGS),$(CF_SPEC)/$(call cf_run,$f)-twist.txt $(CF_SPEC)/$(call cf_run,$f)-deltah.txt)
 
 # the small figures docs/ch3-frequencies.md shows (committed; not in figures)
-docs/figures/ch3freq-table.png: out/tables/table-3.3.txt out/tables/table-3.4.txt plots/ch3freq.gp
-	gnuplot -e "t33='out/tables/table-3.3.txt'; t34='out/tables/table-3.4.txt'; out='$@'" plots/ch3freq.gp
+docs/figures/ch3freq-table.png: $(TABLES)/table-3.3.txt $(TABLES)/table-3.4.txt $(CF_F0) plots/ch3freq.gp
+	$(GP) -e "t33='$(TABLES)/table-3.3.txt'; t34='$(TABLES)/table-3.4.txt'; f0='$(CF_F0)'; out='$@'" plots/ch3freq.gp
 docs/figures/ch3freq-%.png: $(CF_SPEC)/%-twist.txt $(CF_SPEC)/%-deltah.txt $(CF_FREQ)/%-ridge.txt plots/spectrogram.gp
-	gnuplot -e "pre='$(CF_SPEC)/$*'; rdg='$(CF_FREQ)/$*-ridge.txt'; out='$@'; small=1; fmax=250; ttl='$*'" plots/spectrogram.gp
+	$(GP) -e "pre='$(CF_SPEC)/$*'; rdg='$(CF_FREQ)/$*-ridge.txt'; out='$@'; small=1; fmax=250; ttl='$*'" plots/spectrogram.gp
 docs-ch3freq: docs/figures/ch3freq-table.png docs/figures/ch3freq-super-3dof-d15.png docs/figures/ch3freq-sub-3dof-d40.png
 .PHONY: docs-ch3freq

@@ -1,10 +1,8 @@
 # mk/ch3.mk: seed chapter 3 time responses (Figs. 3.2-3.26, 3.47-3.60) and
 # the speed comparisons (Figs. 3.11, 3.21).  Each simulation is one make job
 # (scripts/run-case decodes the file name), so `make -j2 figures-ch3` runs
-# them in parallel; each figure depends only on its run.
-RUN  := out/ch3/run
-FIG  := out/figures
-GP   := gnuplot
+# them in parallel; each figure depends only on its run.  RUN, FIG, GP,
+# field, twodof: mk/common.mk.
 
 # figure number : run name : title
 CH3_FIGS := \
@@ -21,16 +19,16 @@ CH3_FIGS := \
  3.54:sub-2dof-d10 3.55:sub-2dof-d15 3.56:sub-2dof-d20 3.57:sub-2dof-d25 \
  3.58:sub-2dof-d30 3.59:sub-2dof-d35 3.60:sub-2dof-d40
 
-fig_num = $(word 1,$(subst :, ,$1))
-fig_run = $(word 2,$(subst :, ,$1))
+fig_num = $(call field,$1,1)
+fig_run = $(call field,$1,2)
 
-$(RUN)/%.txt: $(BUILD)/bin/simulate scripts/run-case datasets/params/supercritical.par datasets/params/subcritical.par
+$(RUN)/%.txt: $(BUILD)/bin/simulate scripts/run-case $(PARS)
 	BIN=$(BUILD)/bin scripts/run-case $@
 
 define ch3_fig
 $(FIG)/fig-$(call fig_num,$1).png: $(RUN)/$(call fig_run,$1).txt plots/timeresp.gp
 	@mkdir -p $(FIG)
-	$(GP) -e "in='$$<'; out='$$@'; twodof=$(if $(findstring -2dof-,$(call fig_run,$1)),1,0); ttl='Fig. $(call fig_num,$1): $(call fig_run,$1)'" plots/timeresp.gp
+	$(GP) -e "in='$$<'; out='$$@'; twodof=$(call twodof,$(call fig_run,$1)); ttl='Fig. $(call fig_num,$1): $(call fig_run,$1)'" plots/timeresp.gp
 CH3_PNG += $(FIG)/fig-$(call fig_num,$1).png
 endef
 $(foreach f,$(CH3_FIGS),$(eval $(call ch3_fig,$f)))
@@ -55,16 +53,18 @@ figures: figures-ch3
 # the seed's number 31.168 N m, and a torque computed from the target
 # acceleration a = 2 rad/s^2 on the rigid driveline (4.88 N m).
 READ_RUNS := $(foreach c,super sub,$(foreach d,10 15,$(RUN)/$c-3dof-d$d.txt $(RUN)/$c-3dof-d$d-a2.txt))
-out/tables/torque-readings.txt: $(READ_RUNS) scripts/torque-readings
+$(TABLES)/torque-readings.txt: $(READ_RUNS) scripts/torque-readings
 	@mkdir -p $(@D)
 	scripts/torque-readings $(READ_RUNS) > $@
-tables: out/tables/torque-readings.txt
+tables: $(TABLES)/torque-readings.txt
 .PHONY: figures-ch3
 
 # passage or capture, final and largest output speed, for every chapter 3 run
 # the constant-load runs of Figs. 3.22-3.25 repeated on the subcritical set
 CH3_EXTRA := sub-3dof-d10-p5 sub-3dof-d10-p10 sub-3dof-d10-p12
-out/tables/ch3-runs.txt: $(foreach f,$(CH3_FIGS),$(RUN)/$(call fig_run,$f).txt) $(CH3_EXTRA:%=$(RUN)/%.txt) scripts/torque-readings
+$(TABLES)/ch3-runs.txt: $(foreach f,$(CH3_FIGS),$(RUN)/$(call fig_run,$f).txt) $(CH3_EXTRA:%=$(RUN)/%.txt) scripts/torque-readings
 	@mkdir -p $(@D)
 	scripts/torque-readings $(filter %.txt,$^) > $@
-tables: out/tables/ch3-runs.txt
+tables: $(TABLES)/ch3-runs.txt
+tables-ch3: $(TABLES)/torque-readings.txt $(TABLES)/ch3-runs.txt
+.PHONY: tables-ch3

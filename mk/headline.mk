@@ -5,19 +5,20 @@
 # simulations, the torque-speed characteristic of the periodic orbits at
 # 15 deg predicts the captured speed independently, and the critical
 # misalignment comes from its peak.  Writes out/headline/summary.txt and
-# out/headline/speed.png, and prints the summary.
-HL := out/headline
+# out/headline/speed.png, and prints the summary.  RUN, GP, PAR_super:
+# mk/common.mk; the runs are mk/ch3.mk's.
+HL := $(OUT)/headline
 HL_RUNS := $(RUN)/super-3dof-d5.txt $(RUN)/super-3dof-d15.txt
 
 $(HL)/runs.txt: $(HL_RUNS) scripts/torque-readings
 	@mkdir -p $(@D)
 	scripts/torque-readings $(HL_RUNS) > $@
-$(HL)/torque-speed.txt: $(BUILD)/bin/sommerfeld datasets/params/supercritical.par
+$(HL)/torque-speed.txt: $(BUILD)/bin/sommerfeld $(PAR_super)
 	@mkdir -p $(@D)
-	$(BUILD)/bin/sommerfeld -p datasets/params/supercritical.par --set delta0_deg=15 --from 300 --to 420 --step 2 -o $@
-$(HL)/critical.txt: $(BUILD)/bin/critical-angle datasets/params/supercritical.par
+	$(BUILD)/bin/sommerfeld -p $(PAR_super) --set delta0_deg=15 --from 300 --to 420 --step 2 -o $@
+$(HL)/critical.txt: $(BUILD)/bin/critical-angle $(PAR_super)
 	@mkdir -p $(@D)
-	$(BUILD)/bin/critical-angle --method orbit -p datasets/params/supercritical.par --lo-deg 8 --hi-deg 11 --tol-deg 0.1 -o $@
+	$(BUILD)/bin/critical-angle --method orbit -p $(PAR_super) --lo-deg 8 --hi-deg 11 --tol-deg 0.1 -o $@
 $(HL)/summary.txt: $(HL)/runs.txt $(HL)/torque-speed.txt $(HL)/critical.txt
 	{ echo "Supercritical driveline (seed Table 3.1), 3-DOF, drive torque 31.168 N m"; \
 	  echo; echo "Spin-ups (simulate, 80 s):"; \

@@ -7,5 +7,6 @@ $(BUILD)/bench/dggev_bare $(BUILD)/bench/floquet_time: $(BUILD)/bench/%: bench/%
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS_ALL) $(CFLAGS_ALL) $< $(LIBDL) $(LDLIBS_ALL) -o $@
 bench-ltv: all $(BUILD)/bench/dggev_bare $(BUILD)/bench/floquet_time
-	DGGEV=$(BUILD)/bench/dggev_bare FT=$(BUILD)/bench/floquet_time bench/floquet_bench.sh $(BUILD)/bin | tee out/bench-ltv.txt
+	@mkdir -p $(OUT)
+	DGGEV=$(BUILD)/bench/dggev_bare FT=$(BUILD)/bench/floquet_time bench/floquet_bench.sh $(BUILD)/bin | tee $(OUT)/bench-ltv.txt
 .PHONY: bench-ltv

@@ -3,6 +3,10 @@
 # pre-deltah.txt, pre-twist.txt), rdg (ridges file: torsional ridge f1 and
 # the 2x, 4x lines order2, order4: columns 2, 6, 7), out (png), twodof (1: twist panel only),
 # ttl; optional fmax (Hz, default 300), small (1: a small figure for docs/).
+# The colour ranges come from the maxima over f <= fmax, taken with
+# `every ::0::kmax` (the bins k df <= fmax of each frame; df from the stft
+# header): the same points as a test on f, without an undefined value per
+# point above fmax, which cost gnuplot 0.8 s of a figure's 0.9 s per pass.
 if (!exists("fmax")) fmax = 300
 if (!exists("small")) small = 0
 if (!exists("twodof")) twodof = 0
@@ -17,15 +21,17 @@ set ylabel "f [Hz]"
 set yrange [0:fmax]
 set cblabel "PSD [dB]"
 # the ridge is drawn where its peak is within 40 dB of the twist maximum
+hdr(f, key) = real(system(sprintf("awk '/^# %s = / { print $4; exit }' '%s'", key, f)))
+kmax = floor(fmax / hdr(pre . "-twist.txt", "df"))
 set yrange [*:*]
-stats pre . "-twist.txt" u ($2 <= fmax ? $3 : NaN) nooutput
+stats pre . "-twist.txt" every ::0::kmax u 3 nooutput
 twmax = STATS_max
 set multiplot layout np, 1 title ttl
 do for [i = 1:np] {
 	col = (np == 2 && i == 1) ? "deltah" : "twist"
 	f = pre . "-" . col . ".txt"
 	set yrange [*:*]
-	stats f u ($2 <= fmax ? $3 : NaN) nooutput
+	stats f every ::0::kmax u 3 nooutput
 	set yrange [0:fmax]
 	set cbrange [STATS_max - 120 : STATS_max]
 	set zrange [*:STATS_max + 1]

@@ -97,6 +97,16 @@ for meth in floquet hill seed; do
 	(cd "$DL_TOP" && BIN="$B" NPTS=3 scripts/ch4-sweep "$T_TMP/ch4/curve/super-3dof-$meth.txt")
 	t_ok $? "ch4-sweep: 3-point curve, $meth"
 done
+# the scaling sweeps' file names: a map row, an interleaved Campbell part
+(cd "$DL_TOP" && BIN="$B" scripts/ch4-sweep "$T_TMP/sc/map/super-n3-r1.txt" &&
+	BIN="$B" scripts/ch4-sweep "$T_TMP/sc/campbell/super-floquet-n4-p1of2.txt" &&
+	BIN="$B" scripts/ch4-sweep "$T_TMP/sc/campbell/super-floquet-n4-p0of2.txt")
+t_ok $? "ch4-sweep: map row and Campbell parts"
+grep -q '^# Omega = 320$' "$T_TMP/sc/map/super-n3-r1.txt" && [ "$(t_col "$T_TMP/sc/map/super-n3-r1.txt" delta0_deg | tr '\n' ' ')" = "0 22.5 45 " ]
+t_ok $? "map row 1 of 3: Omega = 320 rad/s, delta0 = 0, 22.5, 45"
+[ "$(cat "$T_TMP/sc/campbell/super-floquet-n4-p0of2.txt" "$T_TMP/sc/campbell/super-floquet-n4-p1of2.txt" | t_col /dev/stdin Omega | sort -g | tr '\n' ' ')" = "20 213.3333333 406.6666667 600 " ]
+t_ok $? "Campbell parts 0, 1 of 2 interleave into the 4-point grid"
+t_run "ch4-sweep: parts must divide the points" 2 "parts dividing N" env BIN="$B" "$DL_TOP/scripts/ch4-sweep" "$T_TMP/sc/campbell/super-floquet-n5-p0of2.txt"
 f2=$(t_col "$T_TMP/ch4/curve/super-3dof-floquet.txt" f_2 | head -1)
 h2=$(t_col "$T_TMP/ch4/curve/super-3dof-hill.txt" f_2 | head -1)
 near "$f2" 127.2011113 1e-6 && near "$h2" "$f2" 1e-6; t_ok $? "delta0 = 0: torsional $f2 Hz, Hill $h2"
