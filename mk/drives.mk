@@ -4,9 +4,9 @@
 # voltage with |V| <= Vmax (Figs. 7.9, 7.12), the run table, and the drives'
 # benchmark.  Each run is one make job (scripts/drive-case decodes the file
 # name), so `make -j2 figures-drives table-drives` runs them in parallel.
-DRV_RUN := out/drives/run
-DRV_FIG := out/figures
-DRV_GP  ?= gnuplot
+# FIG, GP, PARS, field: mk/common.mk.
+DRV_RUN := $(OUT)/drives/run
+DRV_TAB := $(OUT)/drives/table.txt
 
 # constant-voltage sets: figure : run prefix : voltages (seed's ranges)
 DRV_V72 := 5 6 7 8 9 10
@@ -19,7 +19,7 @@ DRV_DC := $(DRV_V72:%=dc-sub-d12-v%) $(DRV_V73:%=dc-sub-d15-v%) $(DRV_V74:%=dc-s
 DRV_CTRL := pid1-super-d15 pid1-super-d35 pid2-super-d35 piddc-super-d35 piddc-super-d25
 DRV_RUNS := $(DRV_CTRL:%=$(DRV_RUN)/%.txt) $(DRV_DC:%=$(DRV_RUN)/%.txt)
 
-$(DRV_RUN)/%.txt: $(BUILD)/bin/simulate scripts/drive-case datasets/params/supercritical.par datasets/params/subcritical.par
+$(DRV_RUN)/%.txt: $(BUILD)/bin/simulate scripts/drive-case $(PARS)
 	BIN=$(BUILD)/bin scripts/drive-case $@
 
 # figure titles (the seed's captions)
@@ -39,10 +39,10 @@ DRV_TTL_7.6  := constant voltage 5-30 V, supercritical, $(call d0,25): near the 
 DRV_TIME := 6.3:pid1-super-d15:0 6.4:pid1-super-d35:0 6.5:pid2-super-d35:0 \
             7.9:piddc-super-d35:1 7.12:piddc-super-d25:1
 define drv_time
-$(DRV_FIG)/fig-$(word 1,$(subst :, ,$1)).png: $(DRV_RUN)/$(word 2,$(subst :, ,$1)).txt plots/drivetime.gp scripts/drive-table
-	@mkdir -p $(DRV_FIG)
-	$(DRV_GP) -e "in='$$<'; out='$$@'; motor=$(word 3,$(subst :, ,$1)); res=$$$$(scripts/drive-table -r $$<); ttl='Fig. $(word 1,$(subst :, ,$1)): $(DRV_TTL_$(word 1,$(subst :, ,$1))) ($(word 2,$(subst :, ,$1)))'" plots/drivetime.gp
-DRV_PNG += $(DRV_FIG)/fig-$(word 1,$(subst :, ,$1)).png
+$(FIG)/fig-$(call field,$1,1).png: $(DRV_RUN)/$(call field,$1,2).txt plots/drivetime.gp scripts/drive-table
+	@mkdir -p $(FIG)
+	$(GP) -e "in='$$<'; out='$$@'; motor=$(call field,$1,3); res=$$$$(scripts/drive-table -r $$<); ttl='Fig. $(call field,$1,1): $(DRV_TTL_$(call field,$1,1)) ($(call field,$1,2))'" plots/drivetime.gp
+DRV_PNG += $(FIG)/fig-$(call field,$1,1).png
 endef
 $(foreach f,$(DRV_TIME),$(eval $(call drv_time,$f)))
 
@@ -50,14 +50,14 @@ $(foreach f,$(DRV_TIME),$(eval $(call drv_time,$f)))
 DRV_CMP := 7.2:dc-sub-d12-v:DRV_V72:0 7.3:dc-sub-d15-v:DRV_V73:0 7.4:dc-sub-d25-v:DRV_V74:0 \
            7.5:dc-super-d25-v:DRV_V75:0 7.6:dc-super-d25-v:DRV_V76:1
 define drv_cmp
-$(DRV_FIG)/fig-$(word 1,$(subst :, ,$1)).png: $(foreach v,$($(word 3,$(subst :, ,$1))),$(DRV_RUN)/$(word 2,$(subst :, ,$1))$v.txt) out/drives/table.txt plots/voltcmp.gp scripts/drive-table
-	@mkdir -p $(DRV_FIG)
-	$(DRV_GP) -e "pre='$(DRV_RUN)/$(word 2,$(subst :, ,$1))'; vs='$($(word 3,$(subst :, ,$1)))'; out='$$@'; zoom=$(word 4,$(subst :, ,$1)); tab='out/drives/table.txt'; res=$$$$(scripts/drive-table -r $$<); ttl='Fig. $(word 1,$(subst :, ,$1)): $(DRV_TTL_$(word 1,$(subst :, ,$1)))'" plots/voltcmp.gp
-DRV_PNG += $(DRV_FIG)/fig-$(word 1,$(subst :, ,$1)).png
+$(FIG)/fig-$(call field,$1,1).png: $(foreach v,$($(call field,$1,3)),$(DRV_RUN)/$(call field,$1,2)$v.txt) $(DRV_TAB) plots/voltcmp.gp scripts/drive-table
+	@mkdir -p $(FIG)
+	$(GP) -e "pre='$(DRV_RUN)/$(call field,$1,2)'; vs='$($(call field,$1,3))'; out='$$@'; zoom=$(call field,$1,4); tab='$(DRV_TAB)'; res=$$$$(scripts/drive-table -r $$<); ttl='Fig. $(call field,$1,1): $(DRV_TTL_$(call field,$1,1))'" plots/voltcmp.gp
+DRV_PNG += $(FIG)/fig-$(call field,$1,1).png
 endef
 $(foreach f,$(DRV_CMP),$(eval $(call drv_cmp,$f)))
 
-out/drives/table.txt: $(DRV_RUNS) scripts/drive-table
+$(DRV_TAB): $(DRV_RUNS) scripts/drive-table
 	@mkdir -p $(@D)
 	scripts/drive-table $(DRV_RUNS) > $@
 
@@ -65,16 +65,16 @@ figures-drives: $(DRV_PNG)
 
 # the figures docs/drives.md shows, copied from out/figures
 DRV_DOCS := docs/figures/fig-6.4.png docs/figures/fig-7.4.png docs/figures/fig-7.5.png docs/figures/fig-7.9.png
-$(DRV_DOCS): docs/figures/%: $(DRV_FIG)/%
+$(DRV_DOCS): docs/figures/%: $(FIG)/%
 	cp $< $@
 docs-drives: $(DRV_DOCS)
-table-drives: out/drives/table.txt
+table-drives: $(DRV_TAB)
 figures: figures-drives
 tables: table-drives
 
 # item 7: a drive with states against the constant torque, cost per step
 bench-drive: $(BUILD)/bin/simulate
-	@mkdir -p out
-	BIN=$(BUILD)/bin bench/drive_bench.sh | tee out/bench-drive.txt
+	@mkdir -p $(OUT)
+	BIN=$(BUILD)/bin bench/drive_bench.sh | tee $(OUT)/bench-drive.txt
 bench: bench-drive
 .PHONY: figures-drives table-drives docs-drives bench-drive

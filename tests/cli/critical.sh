@@ -131,34 +131,24 @@ else
 	echo "# skip: GNU parallel not installed, sweep not tested"
 fi
 
-# a bisect job next to its orbit job's table starts from 8 final cells
-# around the orbit answer, on its grid, and ends in the full bisection's
-# bracket; a guess that does not straddle falls back to the full bracket.
-# The orbit tables are made up (lo_deg, hi_deg, tol_deg and one row).
+# a bisect job next to its orbit job's table starts from that table's
+# answer (--guess-deg) and ends in the full bisection's leaf in fewer runs;
+# the orbit table here is made up (one row, delta0_crit_deg the full one's)
 NB="$FAST --t-end 10 --tol-deg 0.5"
-orbit_like() {  # orbit_like DIR LO HI: a made-up orbit job table
-	mkdir -p "$1"
-	printf '# lo_deg = 2\n# hi_deg = 15\n# tol_deg = 0.5\n# columns: case Dg_multiple delta0_crit_deg method bracket_deg lo_deg hi_deg\n' >"$1/supercritical-dg1-orbit.txt"
-	echo "supercritical 1 0 orbit 0.40625 $2 $3 0 0 7 0" >>"$1/supercritical-dg1-orbit.txt"
-}
 job=supercritical-dg1-bisect.txt
 BIN="$DL_BIN" CRIT_FLAGS="$NB" "$DL_TOP/scripts/sweep" --run-case "$T_TMP/full/$job" 2>"$T_TMP/err"
-t_ok $? "sweep --run-case: bisect job without an orbit table (full bracket)"
+t_ok $? "sweep --run-case: a bisect job without an orbit table (full bracket)"
 full=$(grep -v '^#' "$T_TMP/full/$job" | cut -d' ' -f1-9)
-set -- $full
-orbit_like "$T_TMP/near" "$6" "$7"
+mkdir -p "$T_TMP/near"
+printf '# columns: case Dg_multiple delta0_crit_deg method\nsupercritical 1 %s orbit\n' "$(t_col "$T_TMP/full/$job" delta0_crit_deg)" \
+	>"$T_TMP/near/supercritical-dg1-orbit.txt"
 BIN="$DL_BIN" CRIT_FLAGS="$NB" "$DL_TOP/scripts/sweep" --run-case "$T_TMP/near/$job" 2>"$T_TMP/err"
-t_ok $? "bisect job from the orbit job's bracket"
-[ -n "$full" ] && [ "$(grep -v '^#' "$T_TMP/near/$job" | cut -d' ' -f1-9)" = "$full" ]
-t_ok $? "...the same row as the full bisection ($full)"
-[ "$(t_col "$T_TMP/full/$job" runs)" -eq 7 ] && [ "$(t_col "$T_TMP/near/$job" runs)" -eq 5 ] &&
-	grep -q '^# start_bracket = --lo-deg ' "$T_TMP/near/$job"
-t_ok $? "...in 5 runs instead of 7, the start bracket in the job file"
-orbit_like "$T_TMP/far" 14.59375 15
-BIN="$DL_BIN" CRIT_FLAGS="$NB" "$DL_TOP/scripts/sweep" --run-case "$T_TMP/far/$job" 2>"$T_TMP/err"
-t_ok $? "bisect job whose orbit bracket is far off"
-[ "$(grep -v '^#' "$T_TMP/far/$job" | cut -d' ' -f1-9)" = "$full" ] && grep -q 'does not straddle: the full bracket' "$T_TMP/err"
-t_ok $? "...falls back to the full bracket, same row, and says so"
+t_ok $? "a bisect job next to its orbit job's table"
+[ -n "$full" ] && [ "$(grep -v '^#' "$T_TMP/near/$job" | cut -d' ' -f1-9)" = "$full" ] &&
+	grep -q '^# start = leaves around --guess-deg ' "$T_TMP/near/$job"
+t_ok $? "...starts from its answer: the same row as the full bisection ($full)"
+[ "$(t_col "$T_TMP/near/$job" runs)" -lt "$(t_col "$T_TMP/full/$job" runs)" ]
+t_ok $? "...in fewer runs ($(t_col "$T_TMP/near/$job" runs) against $(t_col "$T_TMP/full/$job" runs))"
 
 # the figure script draws the assembled table
 if command -v gnuplot >/dev/null 2>&1 && [ -s "$T_TMP/sw/table.txt" ]; then
