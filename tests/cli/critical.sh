@@ -183,6 +183,25 @@ t_run "--for voltage with --drive pid: exit 2" 2 "--drive pid: --for voltage dri
 t_run "orbit --for voltage with a start: exit 2" 2 "--method orbit finds V_crit or T_crit without a bisection" \
 	"$C" --method orbit --for voltage --guess 30 -p "$P/subcritical.par"
 
+# a bisect job next to its orbit job's table starts from that table's
+# answer (--guess-deg) and ends in the full bisection's leaf in fewer runs;
+# the orbit table here is made up (one row, delta0_crit_deg the full one's)
+NB="$FAST --t-end 10 --tol-deg 0.5"
+job=supercritical-dg1-bisect.txt
+BIN="$DL_BIN" CRIT_FLAGS="$NB" "$DL_TOP/scripts/sweep" --run-case "$T_TMP/full/$job" 2>"$T_TMP/err"
+t_ok $? "sweep --run-case: a bisect job without an orbit table (full bracket)"
+full=$(grep -v '^#' "$T_TMP/full/$job" | cut -d' ' -f1-9)
+mkdir -p "$T_TMP/near"
+printf '# columns: case Dg_multiple delta0_crit_deg method\nsupercritical 1 %s orbit\n' "$(t_col "$T_TMP/full/$job" delta0_crit_deg)" \
+	>"$T_TMP/near/supercritical-dg1-orbit.txt"
+BIN="$DL_BIN" CRIT_FLAGS="$NB" "$DL_TOP/scripts/sweep" --run-case "$T_TMP/near/$job" 2>"$T_TMP/err"
+t_ok $? "a bisect job next to its orbit job's table"
+[ -n "$full" ] && [ "$(grep -v '^#' "$T_TMP/near/$job" | cut -d' ' -f1-9)" = "$full" ] &&
+	grep -q '^# start = leaves around --guess-deg ' "$T_TMP/near/$job"
+t_ok $? "...starts from its answer: the same row as the full bisection ($full)"
+[ "$(t_col "$T_TMP/near/$job" runs)" -lt "$(t_col "$T_TMP/full/$job" runs)" ]
+t_ok $? "...in fewer runs ($(t_col "$T_TMP/near/$job" runs) against $(t_col "$T_TMP/full/$job" runs))"
+
 # the figure script draws the assembled table
 if command -v gnuplot >/dev/null 2>&1 && [ -s "$T_TMP/sw/table.txt" ]; then
 	gnuplot -e "in='$T_TMP/sw/table.txt'; out='$T_TMP/fig.png'" "$DL_TOP/plots/critical.gp" 2>"$T_TMP/err" &&
