@@ -82,6 +82,7 @@ clean:
 # the experiments and benchmarks, in this order: common.mk first (the
 # shared names), ch3.mk before the files that read its runs
 MK := mk/common.mk mk/ch3.mk mk/ch3-freq.mk mk/ch4.mk mk/critical.mk mk/sommerfeld.mk \
-      mk/drives.mk mk/headline.mk mk/scaling.mk mk/bench.mk mk/ltv.mk mk/stft.mk
+      mk/drives.mk mk/critv.mk mk/smc.mk mk/headline.mk mk/scaling.mk mk/bench.mk mk/ltv.mk mk/stft.mk \
+      mk/harden.mk
 $(foreach f,$(filter-out $(MK),$(wildcard mk/*.mk)),$(error $f is not in the Makefile's list MK))
 include $(MK)
