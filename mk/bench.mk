@@ -10,7 +10,10 @@ bench-sim: all $(BUILD)/bench/rhs_floor
 bench: bench-sim
 
 # the time budget of the experiments (scripts/bench-experiments): every
-# group from scratch in $(BUILD)/bench-out, the table in $(OUT)
+# group from scratch in $(BUILD)/bench-out, the table in $(OUT).  The
+# script runs its own make (BENCH_MAKE: through a variable, so that make -n
+# does not take the recipe for a recursive make and run it).
+BENCH_MAKE = $(MAKE) BUILD=$(BUILD)
 bench-experiments: all
-	MAKE='$(MAKE) BUILD=$(BUILD)' OUT=$(BUILD)/bench-out scripts/bench-experiments -o $(OUT)/bench-experiments.txt
+	MAKE='$(BENCH_MAKE)' OUT=$(BUILD)/bench-out scripts/bench-experiments -o $(OUT)/bench-experiments.txt
 .PHONY: bench-sim bench-experiments

@@ -41,6 +41,6 @@ scaling-jobs:
 	@printf '%s\n' $(SC_ROWS) $(SC_CPTS)
 bench-scaling: all
 	@mkdir -p $(OUT)
-	MAKE='$(MAKE) BUILD=$(BUILD)' OUT=$(BUILD)/bench-out scripts/bench-scaling > $(OUT)/bench-scaling.txt.tmp
+	MAKE='$(BENCH_MAKE)' OUT=$(BUILD)/bench-out scripts/bench-scaling > $(OUT)/bench-scaling.txt.tmp
 	@mv $(OUT)/bench-scaling.txt.tmp $(OUT)/bench-scaling.txt && cat $(OUT)/bench-scaling.txt
 .PHONY: scaling scaling-map scaling-campbell scaling-jobs bench-scaling
