@@ -6,7 +6,7 @@
 # 35 deg and subcritical 15, 25 deg, by the orbit method and by bisection on
 # simulated spin-ups (horizon CRITV_T_END, started around the orbit answer).
 # One make job per case, quantity and method: `make -j2 table-critv`.
-CRITV_DIR   := out/critv
+CRITV_DIR   := $(OUT)/critv
 CRITV_TABLE := $(CRITV_DIR)/table.txt
 CRITV_CASES := supercritical:15 supercritical:25 supercritical:35 subcritical:15 subcritical:25
 CRITV_FOR   := voltage torque

@@ -12,10 +12,10 @@
 # layer's gain k/eps, ~3e4 1/s, is the stiffest mode; Adams takes 4x the
 # time for the same numbers); the voltage-limited runs at
 # Vmax = SMC_V_case_deg; PID II with Kp2 = SMC_KP2 on e2 = delta0 - delta.
-SMC     := out/smc
+SMC     := $(OUT)/smc
 SMC_BIN := $(BUILD)/bin
-SMC_PAR_super := datasets/params/supercritical.par
-SMC_PAR_sub   := datasets/params/subcritical.par
+SMC_PAR_super := $(PAR_super)
+SMC_PAR_sub   := $(PAR_sub)
 SMC_W_super   := --omega 300
 SMC_W_sub     := --omega 200
 SMC_RANGE_super := --omega-range 20:420 --omega-points 5
@@ -28,7 +28,7 @@ SMC_T_sub   := 135
 SMC_T_dc    := 40
 # the supply limit of the voltage runs, per case: between the smallest
 # Vmax of smc-dc (and of the constant voltage) and that of pid-dc
-# (out/tables/smc-vmin.txt), so that the figures show where they differ
+# ($(TABLES)/smc-vmin.txt), so that the figures show where they differ
 SMC_V_super_25 := 100
 SMC_V_super_35 := 320
 SMC_V_sub_25   := 100
@@ -67,7 +67,7 @@ SMC_RUN_LIST := smc:super:15 smc:super:35 pid:super:15 pid:super:35 pid2:super:3
 $(foreach r,$(SMC_RUN_LIST),$(eval $(call smc_run,$(word 1,$(subst :, ,$r)),$(word 2,$(subst :, ,$r)),$(word 3,$(subst :, ,$r)))))
 
 # figures
-SMC_FIG := out/figures
+SMC_FIG := $(FIG)
 $(SMC_FIG)/fig-6.06.png: $(SMC)/run-smc-super-d15.txt plots/timeresp.gp
 $(SMC_FIG)/fig-6.07.png: $(SMC)/run-smc-super-d35.txt plots/timeresp.gp
 $(SMC_FIG)/fig-7.10.png: $(SMC)/run-smcdc-super-d35.txt plots/timeresp.gp
@@ -90,7 +90,7 @@ $(eval $(call smc_cmp,7.15,piddc-sub-d25,smcdc-sub-d25,PID I (V),SMC/LQR (V),21)
 SMC_PNG += $(SMC_FIG)/fig-6.06.png $(SMC_FIG)/fig-6.07.png $(SMC_FIG)/fig-7.10.png $(SMC_FIG)/fig-7.13.png
 
 # the comparison table: every run's verdict and numbers (scripts/smc-stats)
-out/tables/smc-compare.txt: $(SMC_RUNS) scripts/smc-stats
+$(TABLES)/smc-compare.txt: $(SMC_RUNS) scripts/smc-stats
 	@mkdir -p $(@D)
 	{ echo "# tool = scripts/smc-stats"; echo "# passage: mean output speed over the last 5 s > 1.05 res_speed"; \
 	  scripts/smc-stats -h; scripts/smc-stats $(SMC_RUNS); } > $@
@@ -108,14 +108,14 @@ $(SMC)/vmin-$1-d$2.txt: $(SMC_BIN)/simulate scripts/smc-vmin $(SMC_PAR_super) $(
 SMC_VMIN += $(SMC)/vmin-$1-d$2.txt
 endef
 $(foreach d,dc pid-dc smc-dc,$(foreach a,25 35,$(eval $(call smc_vmin,$d,$a))))
-out/tables/smc-vmin.txt: $(SMC_VMIN)
+$(TABLES)/smc-vmin.txt: $(SMC_VMIN)
 	@mkdir -p $(@D)
 	{ echo "# smallest supply limit Vmax: the answer lies in (vmin_lo, vmin_hi] (scripts/smc-vmin)"; \
 	  echo "# columns: drive delta0[deg] vmin_lo[V] vmin_hi[V] trials"; \
 	  for f in $(SMC_VMIN); do grep -v '^#' $$f; done; } > $@
 
 figures-smc: $(SMC_PNG)
-tables-smc: out/tables/smc-compare.txt out/tables/smc-vmin.txt
+tables-smc: $(TABLES)/smc-compare.txt $(TABLES)/smc-vmin.txt
 figures: figures-smc
 tables: tables-smc
 .PHONY: figures-smc tables-smc
