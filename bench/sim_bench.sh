@@ -76,3 +76,45 @@ echo "RHS floor: $(printf '%.3f' "$floor") s"
 echo "integration only (1 sample/s): $(printf '%.3f' "$w1") s = $(printf '%.2f' "$(echo "$w1 / $floor" | bc -l)") x floor"
 echo "with the 1 kHz text stream:    $(printf '%.3f' "$wk") s = $(printf '%.2f' "$(echo "$wk / $floor" | bc -l)") x floor"
 echo "wall time shares (1 kHz run): RHS $(printf '%.0f' "$(echo "100 * $floor / $wk" | bc -l)")%, integrator $(printf '%.0f' "$(echo "100 * ($w1 - $floor) / $wk" | bc -l)")%, output $(printf '%.0f' "$(echo "100 * ($wk - $w1) / $wk" | bc -l)")%"
+
+echo
+echo "# 4. at equal accuracy (issue 11): 20 s 3-DOF spin-up at 1 kHz, delta0 = 15 deg."
+echo "#    error = max over the 20 001 samples of |dphi - ref| / max |ref|, ref = ours at"
+echo "#    rtol 1e-13, atol 1e-17 (the peer's DOP853 at rtol 1e-12 checks that both codes"
+echo "#    integrate the same model).  Peer: DOP853 at rtol 1e-8, atol 1e-12, its integration"
+echo "#    alone (best of 2); ours: the whole process writing its 1 kHz stream (best of 3), at the"
+echo "#    loosest rtol of a ladder (atol = 1e-4 rtol) whose error is at most the peer's."
+"$BIN/simulate" --set delta0_deg=15 --t-end 20 --rtol 1e-13 --atol 1e-17 > "$tmp/ref20.txt"
+grep -v '^#' "$tmp/ref20.txt" | awk '{ print $3 }' > "$tmp/ref20.dphi"
+err20() {  # err20 FILE: the relative error of a one-column dphi file against the reference
+	paste "$1" "$tmp/ref20.dphi" | awk '{ d = $1 - $2; if (d < 0) d = -d; if (d > e) e = d; a = $2 < 0 ? -$2 : $2; if (a > hi) hi = a }
+		END { if (NR != 20001) { print "rows"; exit } printf "%.3g", e / hi }'
+}
+"$PY" "$here/sim_peer.py" DOP853 1e-12 1e-16 20 15 1000 | tail -n +2 > "$tmp/pt.dphi"
+echo "peer DOP853 rtol 1e-12 against ref: $(err20 "$tmp/pt.dphi")"
+pbest=
+for _ in 1 2; do
+	"$PY" "$here/sim_peer.py" DOP853 1e-8 1e-12 20 15 1000 > "$tmp/p20"
+	pw=$(head -n 1 "$tmp/p20" | cut -d' ' -f1)
+	if [ -z "$pbest" ] || [ "$(echo "$pw < $pbest" | bc -l)" -eq 1 ]; then pbest=$pw; fi
+done
+prhs=$(head -n 1 "$tmp/p20" | cut -d' ' -f2)
+tail -n +2 "$tmp/p20" > "$tmp/p20.dphi"
+perr=$(err20 "$tmp/p20.dphi")
+printf '%-22s %10s %10s %10s\n' run seconds rhs_evals error
+printf '%-22s %10.3f %10s %10s\n' "peer DOP853 1e-8" "$pbest" "$prhs" "$perr"
+pick= pickw=
+for r in 2e-9 1e-9 5e-10 2e-10 1e-10 5e-11; do
+	a=$(echo "$r" | awk '{ printf "%g", $1 * 1e-4 }')
+	w=$(best sh -c "'$BIN/simulate' --set delta0_deg=15 --t-end 20 --rtol $r --atol $a --stats -o '$tmp/o20.txt' 2> '$tmp/st20'")
+	grep -v '^#' "$tmp/o20.txt" | awk '{ print $3 }' > "$tmp/o20.dphi"
+	e=$(err20 "$tmp/o20.dphi")
+	ev=$(sed -n 's/.* \([0-9]*\) rhs evaluations.*/\1/p' "$tmp/st20")
+	printf '%-22s %10.3f %10s %10s\n' "ours cvode-adams $r" "$w" "$ev" "$e"
+	if [ -z "$pick" ] && [ "$(echo "$e" | awk -v p="$perr" '{ print ($1 <= p) }')" -eq 1 ]; then pick=$r pickw=$w; fi
+done
+if [ -n "$pick" ]; then
+	printf 'simulate vs DOP853 at equal accuracy (ours rtol %s): ratio %.1fx (goal 30x)\n' "$pick" "$(echo "$pbest / $pickw" | bc -l)"
+else
+	echo "simulate vs DOP853 at equal accuracy: no rung of the ladder is as accurate as the peer"
+fi

@@ -4,9 +4,11 @@ solve_ivp, the peer of bench/sim_bench.sh.  Same kinematics (closed forms),
 same Lagrange equations, same parameters (supercritical defaults), same
 state (phi, delta_h, twist and their rates), same tolerances.
 
-usage: sim_peer.py METHOD RTOL ATOL T_END DELTA0_DEG
+usage: sim_peer.py METHOD RTOL ATOL T_END DELTA0_DEG [RATE]
 prints: wall seconds of the integration alone, RHS evaluations, and the
-output speed dthetaL at t = 1, 2, ..., T_END (one per line)."""
+output speed dthetaL at t = 1, 2, ..., T_END (one per line); with RATE, the
+input speed dphi at t = k / RATE, k = 0 .. T_END * RATE, instead (solve_ivp's
+t_eval: the method's own dense output, as a user of the peer would sample)."""
 import math
 import sys
 import time
@@ -15,6 +17,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 method, rtol, atol, t_end, d0deg = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+rate = float(sys.argv[6]) if len(sys.argv) > 6 else None
 
 # parameters (datasets/params/supercritical.par)
 L, D, rho, G = 3.335, 0.1443, 2800.0, 27e9
@@ -97,7 +100,10 @@ def out_speed(y):
     return g[2] @ y[3:6]
 
 
-times = np.arange(1, int(t_end) + 1, dtype=float)
+if rate is None:
+    times = np.arange(1, int(t_end) + 1, dtype=float)
+else:
+    times = np.arange(0, int(round(t_end * rate)) + 1) / rate
 t0 = time.perf_counter()
 sol = solve_ivp(rhs, (0, t_end), np.zeros(6), method=method, rtol=rtol, atol=atol, t_eval=times)
 wall = time.perf_counter() - t0
@@ -105,4 +111,4 @@ if not sol.success:
     sys.exit("sim_peer: " + sol.message)
 print(f"{wall:.6f} {nrhs}")
 for k in range(len(times)):
-    print(f"{out_speed(sol.y[:, k]):.17g}")
+    print(f"{out_speed(sol.y[:, k]) if rate is None else sol.y[3, k]:.17g}")

@@ -73,6 +73,36 @@ int dl_cli_int(const char *name, const char *arg, int lo, int hi, int *v, dl_err
 
 int dl_cli_digits(const char *arg, int *digits, dl_err *e) { return dl_cli_int("digits", arg, 1, 17, digits, e); }
 
+int dl_cli_list(const char *name, const char *arg, double lo, double *v, int max, int *n, dl_err *e)
+{
+	const char *p = arg;
+	*n = 0;
+	for (;;) {
+		char tok[64];
+		size_t len = strcspn(p, ",");
+		if (*n == max || len >= sizeof tok || (memcpy(tok, p, len), tok[len] = '\0', dl_parse_double(tok, &v[*n])) != 0 ||
+		    !(v[*n] >= lo))
+			return dl_err_set(e, DL_EUSAGE, "--%s '%s': want 1 to %d numbers >= %g, comma-separated", name, arg,
+			                  max, lo), -1;
+		++*n;
+		if (p[len] == '\0')
+			return 0;
+		p += len + 1;
+	}
+}
+
+int dl_cli_interval(const char *name, const char *arg, double lo_min, double *lo, double *hi, dl_err *e)
+{
+	char a[64], b[64];
+	const char *colon = strchr(arg, ':');
+	size_t la = colon ? (size_t)(colon - arg) : 0;
+	if (!colon || la >= sizeof a || strlen(colon + 1) >= sizeof b ||
+	    (memcpy(a, arg, la), a[la] = '\0', snprintf(b, sizeof b, "%s", colon + 1), dl_parse_double(a, lo)) != 0 ||
+	    dl_parse_double(b, hi) != 0 || !(*lo > lo_min && *hi >= *lo))
+		return dl_err_set(e, DL_EUSAGE, "--%s '%s': want LO:HI with %g < LO <= HI", name, arg, lo_min), -1;
+	return 0;
+}
+
 int dl_cli_choice(const char *name, const char *arg, const char *const *choices, int *v, dl_err *e)
 {
 	char want[256] = "";

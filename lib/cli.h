@@ -50,6 +50,10 @@ int dl_cli_long(const char *name, const char *arg, long lo, long hi, long *v, dl
 int dl_cli_int(const char *name, const char *arg, int lo, int hi, int *v, dl_err *e);
 /* --digits: significant digits 1..17 of the output. */
 int dl_cli_digits(const char *arg, int *digits, dl_err *e);
+/* A comma-separated list of 1..max finite doubles >= lo into v[0..*n). */
+int dl_cli_list(const char *name, const char *arg, double lo, double *v, int max, int *n, dl_err *e);
+/* "LO:HI" with lo_min < LO <= HI (finite) into *lo, *hi. */
+int dl_cli_interval(const char *name, const char *arg, double lo_min, double *lo, double *hi, dl_err *e);
 /* One of the words of choices (NULL-terminated): *v its index, or -1 with
  * e saying "--name arg: want a, b or c". */
 int dl_cli_choice(const char *name, const char *arg, const char *const *choices, int *v, dl_err *e);

@@ -156,6 +156,10 @@ dl_integ *dl_integ_alloc(int n, dl_rhs_fn f, void *user, double t0, const double
 			fail(I, e, "CVodeSetMaxStep", flag);
 			goto out;
 		}
+		if (o->max_order > 0 && (flag = CVodeSetMaxOrd(I->mem, o->max_order)) < 0) {
+			fail(I, e, "CVodeSetMaxOrd", flag);
+			goto out;
+		}
 		if (adams) {
 			I->NLS = SUNNonlinSol_FixedPoint(I->y, 0, I->ctx);
 			if (!I->NLS)

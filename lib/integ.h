@@ -37,6 +37,7 @@ typedef struct dl_integ_opts {
 	long max_steps;      /* between two outputs; <= 0: DL_INTEG_MAX_STEPS */
 	double h_max;        /* 0: unlimited */
 	int erk_table;       /* ARKODE ERK table id; < 0: Verner 8(5,6) */
+	int max_order;       /* CVODE's order cap (Adams 1..12, BDF 1..5); 0: the method's own */
 } dl_integ_opts;
 
 typedef struct dl_integ_stats {

@@ -252,14 +252,24 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 		for (int i = 0; i < N; i++)
 			rmax = fmax(rmax, fabs(gsl_vector_get(sol->f, i)));
 		o->residual = rmax;
-		/* stalled at the noise floor, or at the iteration limit (orbit.h) */
-		if ((status == GSL_ENOPROG || status == GSL_ENOPROGJ || status == GSL_CONTINUE) && rmax < opts->accept)
+		/* stalled at the noise floor, or at the iteration limit (orbit.h);
+		 * or a trial step whose period failed (GSL_EBADFUNC: hybridsj keeps
+		 * the last good x and f, so their residual is what we judge) */
+		char why[600];
+		snprintf(why, sizeof why, "%s", gsl_strerror(status));
+		if (status == GSL_EBADFUNC && e && e->msg[0])
+			snprintf(why, sizeof why, "a trial step's period failed: %s", e->msg);
+		if ((status == GSL_ENOPROG || status == GSL_ENOPROGJ || status == GSL_CONTINUE || status == GSL_EBADFUNC) &&
+		    rmax < opts->accept) {
 			status = GSL_SUCCESS;
+			if (e)
+				dl_err_clear(e);
+		}
 		if (status != GSL_SUCCESS) {
 			code = dl_err_set(e, DL_ENUM,
 			                  "orbit at Omega = %g rad/s: Newton did not converge (%s) after %d iterations, "
 			                  "scaled residual %.3g; near a resonance try a nearby speed",
-			                  Omega, gsl_strerror(status), iter, rmax);
+			                  Omega, why, iter, rmax);
 			goto out;
 		}
 	}

@@ -70,6 +70,7 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 			return -1;
 		r->sim.integ.max_steps = l;
 		return 1;
+	case DL_OPT_MAXORDER: return dl_cli_int("max-order", arg, 1, 12, &r->sim.integ.max_order, e) == 0 ? 1 : -1;
 	case DL_OPT_METHOD:
 	case DL_OPT_INTEGRATOR:
 		if (dl_integ_method_parse(arg, &r->sim.integ.method) != 0)
@@ -113,6 +114,11 @@ int dl_runopt_option(dl_runopt *r, int c, const char *arg, dl_err *e)
 		if (!r->design && r->drive_def && r->drive_def->smc)
 			return dl_err_set(e, DL_EUSAGE, "--drive %s needs --design FILE (from smc-design)", r->drive_def->name), -1;
 	}
+		if (r->sim.integ.max_order > (r->sim.integ.method == DL_CVODE_BDF ? 5 : 12) ||
+		    (r->sim.integ.max_order && r->sim.integ.method == DL_ARKODE_ERK))
+			return dl_err_set(e, DL_EUSAGE, "--max-order %d: %s", r->sim.integ.max_order,
+			                  r->sim.integ.method == DL_ARKODE_ERK ? "arkode-erk's order is its table's, not capped"
+			                                                       : "cvode-bdf's orders are 1..5"), -1;
 		if (r->have_torque && r->have_accel)
 			return dl_err_set(e, DL_EUSAGE, "--torque and --accel exclude each other"), -1;
 		if (!r->have_accel)
@@ -180,6 +186,8 @@ integ:
 	dl_writer_meta(w, "integrator", "%s", dl_integ_method_name(r->sim.integ.method));
 	dl_writer_meta_double(w, "rtol", r->sim.integ.rtol);
 	dl_writer_meta_double(w, "atol", r->sim.integ.atol);
+	if (r->sim.integ.max_order)
+		dl_writer_meta(w, "max_order", "%d", r->sim.integ.max_order);
 	dl_writer_meta_double(w, "max_steps", (double)(r->sim.integ.max_steps > 0 ? r->sim.integ.max_steps
 	                                                                         : DL_INTEG_MAX_STEPS));
 	dl_writer_meta_double(w, "t_end", r->sim.t_end);

@@ -32,7 +32,8 @@ typedef struct dl_runopt {
 enum {
 	DL_OPT_TORQUE = 0x5200, DL_OPT_ACCEL, DL_OPT_NOCOMP, DL_OPT_DELTA_INIT, DL_OPT_TWIST_INIT, DL_OPT_SPEED_INIT,
 	DL_OPT_TEND, DL_OPT_RATE, DL_OPT_RTOL, DL_OPT_ATOL, DL_OPT_MAXSTEPS, DL_OPT_METHOD, DL_OPT_INTEGRATOR,
-	DL_OPT_DRIVE, DL_OPT_VOLTAGE, DL_OPT_REF_ACCEL, DL_OPT_REF_MAX, DL_OPT_DESIGN, DL_OPT_REF_START
+	DL_OPT_DRIVE, DL_OPT_VOLTAGE, DL_OPT_REF_ACCEL, DL_OPT_REF_MAX, DL_OPT_DESIGN, DL_OPT_REF_START,
+	DL_OPT_MAXORDER
 };
 /* getopt_long entries of all but the method's name, which each tool adds:
  * {"method", 1, 0, DL_OPT_METHOD} or {"integrator", 1, 0, DL_OPT_INTEGRATOR}. */
@@ -43,7 +44,7 @@ enum {
 	{"t-end", 1, 0, DL_OPT_TEND}, {"rate", 1, 0, DL_OPT_RATE}, {"rtol", 1, 0, DL_OPT_RTOL},                    \
 	{"atol", 1, 0, DL_OPT_ATOL}, {"max-steps", 1, 0, DL_OPT_MAXSTEPS}, {"drive", 1, 0, DL_OPT_DRIVE},            \
 	{"voltage", 1, 0, DL_OPT_VOLTAGE}, {"ref-accel", 1, 0, DL_OPT_REF_ACCEL}, {"ref-max", 1, 0, DL_OPT_REF_MAX},    \
-	{"design", 1, 0, DL_OPT_DESIGN}, {"ref-start", 1, 0, DL_OPT_REF_START}
+	{"design", 1, 0, DL_OPT_DESIGN}, {"ref-start", 1, 0, DL_OPT_REF_START}, {"max-order", 1, 0, DL_OPT_MAXORDER}
 
 /* Defaults: simulate's (dl_sim_opts_default), T0 = 31.168 N m (the
  * seed's), compensation on. */

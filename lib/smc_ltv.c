@@ -464,3 +464,39 @@ void dl_smc_law_eval(const dl_smc_law *law, const double *x, double dhat, int la
 	o->u = -law->lambda * o->s - o->k * (layer ? layer : o->s / law->eps);
 	o->dhat_rate = layer ? law->gamma * (fabs(o->s) - law->eps) : 0;
 }
+
+const char *dl_smc_ltv_default_outputs(int ndof) { return ndof == 3 ? "phi,dphi,delta,ddelta" : "phi,dphi"; }
+
+int dl_smc_ltv_outputs(const dl_ltv *L, const char *list, double *C, int maxp, int *p, dl_err *e)
+{
+	const char *coords = dl_smc_meta(L->hdr, "coordinates"), *q;
+	char names[2 * DL_LTV_MAXDOF][24];
+	int n = L->n, nx = 2 * n, k = 0, idx[2 * DL_LTV_MAXDOF];
+	for (q = coords ? coords : ""; k < n && *(q += strspn(q, " ")); k++) {
+		int len = (int)strcspn(q, " ");
+		snprintf(names[k], sizeof names[k], "%.*s", len, q);
+		snprintf(names[n + k], sizeof names[n + k], "d%.*s", len, q);
+		q += len;
+	}
+	if (k != n)
+		return dl_err_set(e, DL_EDATA, "%s: header names %d coordinates, want %d (a stream of linearize)",
+		                  dl_reader_name(L->hdr), k, n);
+	if (maxp > nx)
+		maxp = nx;
+	for (*p = 0, q = list ? list : dl_smc_ltv_default_outputs(n);; q++) {
+		size_t len = strcspn(q, ",");
+		int j = 0;
+		while (j < nx && !(strlen(names[j]) == len && strncmp(names[j], q, len) == 0))
+			j++;
+		if (j == nx || *p == maxp)
+			return dl_err_set(e, DL_EUSAGE, "--outputs: '%.*s' is not a state of this %d-dof model (%s and their "
+			                  "rates), or one more than %d", (int)len, q, n, coords, maxp);
+		idx[(*p)++] = j;
+		if (!*(q += len))
+			break;
+	}
+	memset(C, 0, sizeof *C * (size_t)*p * nx);
+	for (int i = 0; i < *p; i++)
+		C[i + (size_t)idx[i] * *p] = 1;
+	return DL_OK;
+}

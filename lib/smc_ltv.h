@@ -153,6 +153,17 @@ typedef struct dl_smc_ltv_design {
 int dl_smc_ltv_design_run(const dl_ltv *L, const dl_smc_ltv_opts *o, dl_smc_ltv_design *res, dl_err *e);
 void dl_smc_ltv_design_free(dl_smc_ltv_design *res);
 
+/* The measured states of the output check: list (comma-separated names
+ * of the stream's coordinates and their rates "d<name>", e.g.
+ * "phi,dphi,delta,ddelta"; NULL: dl_smc_ltv_default_outputs) into the p x
+ * nx selection C (column-major, at most maxp rows).  DL_EUSAGE naming the
+ * name that is not a state, DL_EDATA when the header does not name L's
+ * coordinates. */
+int dl_smc_ltv_outputs(const dl_ltv *L, const char *list, double *C, int maxp, int *p, dl_err *e);
+/* The seed's sensors: input angle and speed, and for the 3-DOF model the
+ * lateral angle and rate. */
+const char *dl_smc_ltv_default_outputs(int ndof);
+
 /* Header value of key in r or one stream upstream ("in." prefixes, up to
  * 3); NULL if none. */
 const char *dl_smc_meta(const dl_reader *r, const char *key);

@@ -636,6 +636,18 @@ void dl_writer_meta_double(dl_writer *w, const char *key, double v)
 	fprintf(w->f, "# %s = %s\n", key, b);
 }
 
+void dl_writer_meta_matrix(dl_writer *w, const char *key, int rows, int cols, const double *X)
+{
+	char b[32];
+	fprintf(w->f, "# %s =", key);
+	for (int i = 0; i < rows; i++)
+		for (int j = 0; j < cols; j++) {
+			dl_format_double(b, X[i + (size_t)j * rows], 17);
+			fprintf(w->f, " %s", b);
+		}
+	fputc('\n', w->f);
+}
+
 void dl_writer_meta_from(dl_writer *w, const dl_reader *r, const char *prefix)
 {
 	for (int i = 0; i < r->nmeta; i++)

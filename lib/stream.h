@@ -94,6 +94,9 @@ dl_writer *dl_writer_open_tool(const char *path, int digits, const char *prog, c
 void dl_writer_meta(dl_writer *w, const char *key, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 void dl_writer_meta_double(dl_writer *w, const char *key, double v);
+/* The rows x cols COLUMN-major X as "# key = x11 x12 ... x1c x21 ..."
+ * (row-major, 17 digits). */
+void dl_writer_meta_matrix(dl_writer *w, const char *key, int rows, int cols, const double *X);
 /* Copy every header line of r (except its columns) as provenance of an
  * upstream tool, each key prefixed with prefix (e.g. "in."), or as is if
  * prefix is NULL. */

@@ -96,10 +96,11 @@ $(TABLES)/smc-compare.txt: $(SMC_RUNS) scripts/smc-stats
 	  scripts/smc-stats -h; scripts/smc-stats $(SMC_RUNS); } > $@
 
 # the smallest Vmax per controller at supercritical 25 and 35 deg (scripts/smc-vmin):
-# bracket [SMC_VLO, SMC_VHI] V, bisected in log scale to a ratio SMC_VTOL (+-5 %)
+# bracket [SMC_VLO, SMC_VHI] V, bisected in log scale to a ratio SMC_VTOL
+# (+-0.5 %: 9 trials a case)
 SMC_VLO := 24
 SMC_VHI := 960
-SMC_VTOL := 1.1
+SMC_VTOL := 1.01
 define smc_vmin
 $(SMC)/vmin-$1-d$2.txt: $(SMC_BIN)/simulate scripts/smc-vmin $(SMC_PAR_super) $(if $(filter smc-dc,$1),$(SMC)/design-dc-super-d$2.txt)
 	@mkdir -p $$(@D)

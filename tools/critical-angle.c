@@ -13,7 +13,7 @@
  *                  [--drive torque|dc --voltage V]
  *                  [--delta-init-deg D] [--twist-init-deg P] [--speed-init W]
  *                  [--t-end S] [--rate HZ] [--rtol R] [--atol A]
- *                  [--integrator M] [--max-steps N]
+ *                  [--integrator M] [--max-steps N] [--max-order N]
  *                  [--omega-r W] [--margin F] [--window S]
  *                  [--steady-window S --steady-accel A]
  *                  [--lo-deg D] [--hi-deg D] [--tol-deg D]
@@ -108,6 +108,7 @@ static void usage(FILE *f)
 	        "  --rtol R, --atol A      integrator tolerances (default 1e-9, 1e-13)\n"
 	        "  --integrator M          cvode-adams (default), cvode-bdf, arkode-erk\n"
 	        "  --max-steps N           steps allowed between two samples (default 100000)\n"
+	        "  --max-order N           cap CVODE's order (Adams 1..12, BDF 1..5; default: no cap)\n"
 	        "classification rule:\n"
 	        "  --omega-r W             resonance speed [rad/s] (default: omega_t/2 of the time-averaged model)\n"
 	        "  --margin F              passage when the mean speed exceeds (1+F) Omega_r (default 0.05;\n"

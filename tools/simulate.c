@@ -6,7 +6,7 @@
  *            [--drive torque|dc|pid|pid-dc] [--voltage V] [--ref-accel A] [--ref-max W]
  *            [--delta-init-deg D] [--twist-init-deg P] [--speed-init W]
  *            [--t-end S] [--rate HZ] [--rtol R] [--atol A]
- *            [--method cvode-adams|cvode-bdf|arkode-erk] [--max-steps N]
+ *            [--method cvode-adams|cvode-bdf|arkode-erk] [--max-steps N] [--max-order N]
  *            [--digits N] [--stats] [--progress] [-o FILE]
  *
  * The maths (docs/model.md): Lagrange's equations of the 3-DOF model
@@ -70,6 +70,7 @@ static void usage(FILE *f)
 	        "  --rtol R, --atol A      integrator tolerances (default 1e-9, 1e-13)\n"
 	        "  --method M              cvode-adams (default), cvode-bdf, arkode-erk\n"
 	        "  --max-steps N           steps allowed between two samples (default 100000)\n"
+	        "  --max-order N           cap CVODE's order (Adams 1..12, BDF 1..5; default: no cap)\n"
 	        "  --digits N              significant digits of the output (default 17)\n"
 	        "  --stats                 integrator statistics on stderr\n"
 	        "  --progress              progress on stderr (default when stderr is a terminal)\n"

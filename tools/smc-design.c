@@ -40,7 +40,6 @@
 #include <complex.h>
 #include <math.h>
 #include <stdio.h>
-#include <string.h>
 
 #include "cli.h"
 #include "ltv.h"
@@ -82,36 +81,14 @@ static void usage(FILE *f)
 
 enum { O_Q = 256, O_R, O_OUTPUTS, O_RANGE, O_POINTS, O_SIGMA, O_EPS, O_GAMMA, O_DHAT, O_TIMES, O_DIGITS, O_LAMBDA };
 
-/* "1,2,3" into v (at most MAXL); -1 when malformed. */
-static int list(const char *name, const char *arg, double *v, int *n, dl_err *e)
-{
-	char buf[512], *tok, *save = NULL;
-	*n = 0;
-	snprintf(buf, sizeof buf, "%s", arg);
-	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save))
-		if (*n == MAXL || dl_parse_double(tok, &v[(*n)++]) != 0 || !(v[*n - 1] >= 0))
-			return dl_err_set(e, DL_EUSAGE, "--%s %s: want up to %d numbers >= 0, comma-separated", name, arg, MAXL), -1;
-	return *n ? 1 : (dl_err_set(e, DL_EUSAGE, "--%s: empty list", name), -1);
-}
-
 static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
 	options *o = ctx;
-	char *colon;
 	switch (c) {
-	case O_Q: return list("q", arg, o->q, &o->nq, e);
-	case O_R: return list("r", arg, o->r, &o->nr, e);
+	case O_Q: return dl_cli_list("q", arg, 0, o->q, MAXL, &o->nq, e) == 0 ? 1 : -1;
+	case O_R: return dl_cli_list("r", arg, 0, o->r, MAXL, &o->nr, e) == 0 ? 1 : -1;
 	case O_OUTPUTS: o->outputs = arg; return 1;
-	case O_RANGE:
-		o->have_range = 1;
-	{
-		char buf[128];
-		snprintf(buf, sizeof buf, "%s", arg);
-		if (!(colon = strchr(buf, ':')) || (*colon = '\0', dl_parse_double(buf, &o->lo)) != 0 ||
-		    dl_parse_double(colon + 1, &o->hi) != 0 || !(o->lo > 0 && o->hi >= o->lo))
-			return dl_err_set(e, DL_EUSAGE, "--omega-range %s: want LO:HI with 0 < LO <= HI [rad/s]", arg), -1;
-		return 1;
-	}
+	case O_RANGE: return (o->have_range = dl_cli_interval("omega-range", arg, 0, &o->lo, &o->hi, e) == 0) ? 1 : -1;
 	case O_POINTS: return dl_cli_int("omega-points", arg, 1, 64, &o->npoints, e) == 0 ? 1 : -1;
 	case O_SIGMA: return dl_cli_positive("sigma", arg, &o->so.sigma, 1, e) == 0 ? 1 : -1;
 	case O_EPS: return dl_cli_positive("eps", arg, &o->so.eps, 1, e) == 0 ? 1 : -1;
@@ -132,55 +109,6 @@ static const struct option longopts[] = {
 	{"delta-hat0", 1, 0, O_DHAT}, {"times", 1, 0, O_TIMES}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
 	DL_CLI_LONGOPTS, {0, 0, 0, 0}};
 
-/* The rows x cols column-major X as a row-major list under key. */
-static void meta_matrix(dl_writer *w, const char *key, int rows, int cols, const double *X)
-{
-	char buf[8192], num[32];
-	size_t len = 0;
-	buf[0] = '\0';
-	for (int i = 0; i < rows; i++)
-		for (int j = 0; j < cols; j++) {
-			dl_format_double(num, X[i + j * rows], 17);
-			len += snprintf(buf + len, sizeof buf - len, "%s%s", len ? " " : "", num);
-		}
-	dl_writer_meta(w, key, "%s", buf);
-}
-
-/* --outputs against the stream's coordinates into the rows of C (p x nx). */
-static int outputs(options *o, const dl_ltv *L, dl_err *e)
-{
-	const char *coords = dl_smc_meta(L->hdr, "coordinates");
-	char names[2 * DL_LTV_MAXDOF][24], buf[256], *tok, *save = NULL;
-	int n = L->n, nx = 2 * n, k = 0, p = 0;
-	snprintf(buf, sizeof buf, "%s", coords ? coords : "");
-	for (tok = strtok_r(buf, " ", &save); tok && k < n; tok = strtok_r(NULL, " ", &save), k++) {
-		snprintf(names[k], sizeof names[k], "%s", tok);
-		snprintf(names[n + k], sizeof names[n + k], "d%s", tok);
-	}
-	if (k != n)
-		return dl_err_set(e, DL_EDATA, "%s: header names %d coordinates, want %d (a stream of linearize)",
-		                  dl_reader_name(L->hdr), k, n);
-	snprintf(buf, sizeof buf, "%s", o->outputs ? o->outputs : n == 3 ? "phi,dphi,delta,ddelta" : "phi,dphi");
-	memset(o->C, 0, sizeof o->C);
-	save = NULL;
-	for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save), p++) {
-		int j = 0;
-		while (j < nx && strcmp(names[j], tok) != 0)
-			j++;
-		if (j == nx || p == MAXL)
-			return dl_err_set(e, DL_EUSAGE, "--outputs: '%s' is not a state of this %d-dof model (%s and their rates)",
-			                  tok, n, coords);
-		o->C[p + j * MAXL] = 1;
-	}
-	/* pack C to p x nx */
-	for (int j = 0; j < nx; j++)
-		for (int i = 0; i < p; i++)
-			o->C[i + j * p] = o->C[i + j * MAXL];
-	o->so.C = o->C;
-	o->so.p = p;
-	return DL_OK;
-}
-
 static void write_design(dl_writer *w, const options *o, const dl_ltv *L, const dl_smc_ltv_design *D)
 {
 	const dl_smc *d = &D->d;
@@ -193,25 +121,25 @@ static void write_design(dl_writer *w, const options *o, const dl_ltv *L, const 
 	dl_writer_meta(w, "ninputs", "%d", m);
 	dl_writer_meta_double(w, "Omega", o->so.Omega);
 	dl_writer_meta(w, "state", "x = (q - q0(t), q' - q0'(t)), q0 = (phi_ref(t), delta0(t), twist0) (docs/smc.md)");
-	meta_matrix(w, "smc.A", nx, nx, D->A);
-	meta_matrix(w, "smc.B_N", nx, m, D->B);
-	meta_matrix(w, "smc.F0", nx, 1, D->F0);
-	meta_matrix(w, "smc.T", nx, nx, d->T);
-	meta_matrix(w, "smc.B2", m, m, d->B2);
-	meta_matrix(w, "smc.K", m, r, d->K);
-	meta_matrix(w, "smc.S", m, nx, d->S);
-	meta_matrix(w, "smc.SA", m, nx, D->SA);
+	dl_writer_meta_matrix(w, "smc.A", nx, nx, D->A);
+	dl_writer_meta_matrix(w, "smc.B_N", nx, m, D->B);
+	dl_writer_meta_matrix(w, "smc.F0", nx, 1, D->F0);
+	dl_writer_meta_matrix(w, "smc.T", nx, nx, d->T);
+	dl_writer_meta_matrix(w, "smc.B2", m, m, d->B2);
+	dl_writer_meta_matrix(w, "smc.K", m, r, d->K);
+	dl_writer_meta_matrix(w, "smc.S", m, nx, d->S);
+	dl_writer_meta_matrix(w, "smc.SA", m, nx, D->SA);
 	for (int i = 0; i < r; i++) {
 		pr[i] = creal(d->poles[i]);  /* column-major r x 2: (re, im) rows */
 		pr[i + r] = cimag(d->poles[i]);
 	}
-	meta_matrix(w, "smc.poles", r, 2, pr);  /* (re, im) per row */
+	dl_writer_meta_matrix(w, "smc.poles", r, 2, pr);  /* (re, im) per row */
 	for (int i = 0; i < r; i++)
 		pr[i] = o->nq ? o->q[i] : 1;
-	meta_matrix(w, "smc.Q_diag", 1, r, pr);
+	dl_writer_meta_matrix(w, "smc.Q_diag", 1, r, pr);
 	for (int i = 0; i < m; i++)
 		pr[i] = o->nr ? o->r[i] : 1;
-	meta_matrix(w, "smc.R_diag", 1, m, pr);
+	dl_writer_meta_matrix(w, "smc.R_diag", 1, m, pr);
 	dl_writer_meta_double(w, "smc.max_re_pole", d->max_re_pole);
 	dl_writer_meta_double(w, "smc.tb_err", d->tb_err);
 	dl_writer_meta_double(w, "smc.sb_err", d->sb_err);
@@ -227,11 +155,11 @@ static void write_design(dl_writer *w, const options *o, const dl_ltv *L, const 
 	dl_writer_meta_double(w, "reach.k_min", D->k_min);
 	dl_writer_meta(w, "reach.law", "u = -lambda s - k sat(s/eps), k = (alpha1 + alpha2 dhat)/L + sigma, "
 	               "dhat' = gamma max(|s| - eps, 0)");
-	dl_writer_meta(w, "output.names", "%s", o->outputs ? o->outputs : D->n == 3 ? "phi,dphi,delta,ddelta" : "phi,dphi");
+	dl_writer_meta(w, "output.names", "%s", o->outputs ? o->outputs : dl_smc_ltv_default_outputs(D->n));
 	dl_writer_meta(w, "output.status", "%s", D->of.status == DL_SMC_OF_OK ? "ok" : "fails");
 	dl_writer_meta(w, "output.check", "%s", D->of.msg);
 	if (D->of.G)
-		meta_matrix(w, "output.G", m, D->of.p, D->of.G);
+		dl_writer_meta_matrix(w, "output.G", m, D->of.p, D->of.G);
 	dl_writer_meta(w, "closed_loop", "u = -(lambda + k_min/eps) s on each design speed's system: Floquet");
 	dl_writer_meta_double(w, "closed_loop.max_abs_mu", D->max_abs_mu);
 	dl_writer_meta(w, "closed_loop.stable", "%s", D->max_abs_mu < 1 ? "yes" : "NO");
@@ -292,7 +220,9 @@ int main(int argc, char **argv)
 			o.omegas[k] = o.npoints == 1 ? o.lo : o.lo + (o.hi - o.lo) * k / (o.npoints - 1);
 	o.so.omegas = o.omegas;
 	o.so.nomega = o.have_range ? o.npoints : 0;
-	if ((code = outputs(&o, &L, &e)) != DL_OK || (code = dl_smc_ltv_design_run(&L, &o.so, &D, &e)) != DL_OK)
+	o.so.C = o.C;
+	if ((code = dl_smc_ltv_outputs(&L, o.outputs, o.C, MAXL, &o.so.p, &e)) != DL_OK ||
+	    (code = dl_smc_ltv_design_run(&L, &o.so, &D, &e)) != DL_OK)
 		goto out;
 	if (!(w = dl_writer_open_tool(o.out, o.digits, dl_prog(), DL_VERSION, &e))) {
 		code = e.code;

@@ -79,6 +79,16 @@ t_ok $? "stacked files: the later wins"
 "$S" -p "$T_TMP/d20.par" --set delta0_deg=25 --t-end 0.01 | grep -q '^# delta0_deg = 25$'
 t_ok $? "--set overrides the files"
 
+# --max-order: CVODE's order cap; the run is the same to the tolerance
+"$S" --t-end 2 --rate 10 >"$T_TMP/o12" && "$S" --t-end 2 --rate 10 --max-order 6 >"$T_TMP/o6" \
+	&& grep -q '^# max_order = 6$' "$T_TMP/o6" \
+	&& grep -v '^#' "$T_TMP/o12" >"$T_TMP/o12.d" && grep -v '^#' "$T_TMP/o6" >"$T_TMP/o6.d" \
+	&& paste "$T_TMP/o12.d" "$T_TMP/o6.d" | awk '!/^#/ { d = $3 - $21; if (d < 0) d = -d; if (d > m) m = d } END { exit !(m > 0 && m < 1e-6) }'
+t_ok $? "--max-order 6: in the header, dphi within 1e-6 rad/s of the uncapped run (not identical)"
+t_run "--max-order above Adams' 12" 2 "--max-order '13': want an integer in 1..12" "$S" --max-order 13
+t_run "--max-order above BDF's 5" 2 "--max-order 6: cvode-bdf's orders are 1..5" "$S" --max-order 6 --method cvode-bdf
+t_run "--max-order with arkode-erk" 2 "--max-order 4: arkode-erk's order is its table's" "$S" --max-order 4 --method arkode-erk
+
 # C locale whatever the environment says
 LC_ALL=de_DE.UTF-8 LC_NUMERIC=de_DE.UTF-8 "$S" --t-end 0.01 --set delta0_deg=12.5 2>/dev/null | grep -q '^# delta0_deg = 12.5$'
 t_ok $? "numbers use '.' under a comma locale"

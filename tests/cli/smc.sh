@@ -67,7 +67,10 @@ a=$(grep '^[0-9]' "$T_TMP/d300" | cut -d' ' -f3) b=$(grep '^[0-9]' "$T_TMP/d301"
 [ -n "$a" ] && near "$b" "$a" 1e-6 && [ "$a" != "$b" ]
 t_ok $? "another design speed: relinearised from the header (alpha2 $a vs $b)"
 t_run "no input in the stream" 1 "no input (no columns B_i_j)" "$B/smc-design" "$T_TMP/n.ltv"
-t_run "bad --omega-range" 2 "--omega-range 3: want LO:HI" "$B/smc-design" --omega-range 3 "$T_TMP/t.f"
+t_run "bad --omega-range" 2 "--omega-range '3': want LO:HI" "$B/smc-design" --omega-range 3 "$T_TMP/t.f"
+t_run "--omega-range with LO > HI" 2 "--omega-range '300:100': want LO:HI with 0 < LO <= HI" "$B/smc-design" --omega-range 300:100 "$T_TMP/t.f"
+t_run "--q with an empty item" 2 "--q '1,,2': want 1 to 16 numbers >= 0" "$B/smc-design" --q 1,,2 "$T_TMP/t.f"
+t_run "--r negative" 2 "--r '-1': want 1 to 16 numbers >= 0" "$B/smc-design" --r -1 "$T_TMP/t.f"
 t_run "--q of the wrong length" 2 "--q has 2 values" "$B/smc-design" --q 1,2 "$T_TMP/t.f"
 t_run "an output that is not a state" 2 "'speed' is not a state" "$B/smc-design" --outputs phi,speed "$T_TMP/t.f"
 
