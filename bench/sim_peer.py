@@ -72,26 +72,68 @@ def kin(phi, delta, twist):
 
 
 nrhs = 0
+J0, J1, J2 = J
 
 
 def rhs(t, y):
+    """The Lagrange equations in scalar Python: for a 3 x 3 system plain
+    floats are several times faster than numpy's small-array calls, which is
+    what a SciPy user tuning the peer would write (the numpy form of kin()
+    above is the same model and serves the output)."""
     global nrhs
     nrhs += 1
-    z = np.array([y[0], y[1] + delta0, y[2]])
-    zd = y[3:6]
-    g, H = kin(*z)
-    b = np.einsum('a,kac,c->k', zd, H, zd)
-    thdL = g[2] @ zd
+    phi, delta, twist, p1, d1, w1 = y[0], y[1] + delta0, y[2], y[3], y[4], y[5]
+    s, c = math.sin(delta), math.cos(delta)
+    om = 2 * math.sin(0.5 * delta) ** 2
+    sp, cp = math.sin(phi), math.cos(phi)
+    s2 = s * s
+    Dn = 1 - s2 * cp * cp
+    Dn2 = Dn * Dn
+    G_ = phi + math.atan2(om * sp * cp, c * cp * cp + sp * sp)
+    Gp, Gd = c / Dn, s * sp * cp / Dn
+    Gpp = -c * s2 * 2 * sp * cp / Dn2
+    Gpd = (-s * Dn + 2 * s * c * c * cp * cp) / Dn2
+    Gdd = c * sp * cp * (1 + s2 * cp * cp) / Dn2
+    v = G_ + twist
+    sv, cv = math.sin(v), math.cos(v)
+    E = 1 - s2 * sv * sv
+    E2 = E * E
+    Fv, Fd = c / E, -s * sv * cv / E
+    Fvv = c * s2 * 2 * sv * cv / E2
+    Fvd = (-s * E + 2 * s * c * c * sv * sv) / E2
+    Fdd = -c * sv * cv * (1 + s2 * sv * sv) / E2
+    # rows of g: g0 = (1, 0, 0), g1 = (Gp, Gd, 0), g2 = (Fv Gp, Fv Gd + Fd, Fv)
+    a0, a1, a2 = Fv * Gp, Fv * Gd + Fd, Fv
+    b1 = Gpp * p1 * p1 + 2 * Gpd * p1 * d1 + Gdd * d1 * d1
+    wv = Gp * p1 + Gd * d1 + w1
+    b2 = Fvv * wv * wv + 2 * Fvd * wv * d1 + Fdd * d1 * d1 + Fv * b1
+    thdL = a0 * p1 + a1 * d1 + a2 * w1
     TL = -Dg * thdL
-    f = np.array([-Tm,
-                  kL * L2 * (math.sin(z[1]) - math.sin(delta0)) * math.cos(z[1]) + cL * L2 * math.cos(z[1]) ** 2 * zd[1],
-                  kt * z[2] + xi * kt * zd[2]]) - TL * g[2]
-    Jv = np.array(J)
-    M = (g.T * Jv) @ g
-    M[1, 1] += mdelta
-    rhsv = -f - g.T @ (Jv * b)
-    qdd = np.linalg.solve(M, rhsv)
-    return np.concatenate([zd, qdd])
+    cd = math.cos(delta)
+    f0 = -Tm - TL * a0
+    f1 = kL * L2 * (s - math.sin(delta0)) * cd + cL * L2 * cd * cd * d1 - TL * a1
+    f2 = kt * twist + xi * kt * w1 - TL * a2
+    r0 = -f0 - (J0 * 0 + J1 * Gp * b1 + J2 * a0 * b2)
+    r1 = -f1 - (J1 * Gd * b1 + J2 * a1 * b2)
+    r2 = -f2 - J2 * a2 * b2
+    m00 = J0 + J1 * Gp * Gp + J2 * a0 * a0
+    m01 = J1 * Gp * Gd + J2 * a0 * a1
+    m02 = J2 * a0 * a2
+    m11 = J1 * Gd * Gd + J2 * a1 * a1 + mdelta
+    m12 = J2 * a1 * a2
+    m22 = J2 * a2 * a2
+    # M symmetric positive definite: Cramer's rule on the 3 x 3
+    c00 = m11 * m22 - m12 * m12
+    c01 = m02 * m12 - m01 * m22
+    c02 = m01 * m12 - m02 * m11
+    det = m00 * c00 + m01 * c01 + m02 * c02
+    c11 = m00 * m22 - m02 * m02
+    c12 = m01 * m02 - m00 * m12
+    c22 = m00 * m11 - m01 * m01
+    return [p1, d1, w1,
+            (c00 * r0 + c01 * r1 + c02 * r2) / det,
+            (c01 * r0 + c11 * r1 + c12 * r2) / det,
+            (c02 * r0 + c12 * r1 + c22 * r2) / det]
 
 
 def out_speed(y):

@@ -131,7 +131,7 @@ dl_integ *dl_integ_alloc(int n, dl_rhs_fn f, void *user, double t0, const double
 		    (flag = ERKStepSStolerances(I->mem, o->rtol, o->atol)) < 0 ||
 		    (flag = ERKStepSetMaxNumSteps(I->mem, I->o.max_steps)) < 0 ||
 		    (flag = ERKStepSetTableNum(I->mem, o->erk_table >= 0 ? (ARKODE_ERKTableID)o->erk_table
-		                                                        : ARKODE_VERNER_8_5_6)) < 0) {
+		                                                        : ARKODE_FEHLBERG_13_7_8)) < 0) {
 			fail(I, e, "ERKStep setup", flag);
 			goto out;
 		}

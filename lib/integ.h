@@ -7,7 +7,9 @@
  *   DL_CVODE_BDF    CVODE, BDF with a dense Newton solver (difference-
  *                   quotient Jacobian): for stiff cases
  *   DL_ARKODE_ERK   ARKODE ERKStep, explicit Runge-Kutta (default table
- *                   Verner 8(5,6), or table_id)
+ *                   Fehlberg 13(7,8), order 8, or table_id; ARKODE's
+ *                   Verner 8(5,6) is 8 stages of order 6: on the 20 s
+ *                   spin-up it is 250x less accurate at rtol 1e-8)
  * bench/ measures which is fastest at equal accuracy (docs/performance.md).
  *
  * Output at fixed times comes from the integrator's own interpolant
@@ -36,7 +38,7 @@ typedef struct dl_integ_opts {
 	double rtol, atol;   /* scalar tolerances */
 	long max_steps;      /* between two outputs; <= 0: DL_INTEG_MAX_STEPS */
 	double h_max;        /* 0: unlimited */
-	int erk_table;       /* ARKODE ERK table id; < 0: Verner 8(5,6) */
+	int erk_table;       /* ARKODE ERK table id; < 0: Fehlberg 13(7,8) */
 	int max_order;       /* CVODE's order cap (Adams 1..12, BDF 1..5); 0: the method's own */
 } dl_integ_opts;
 

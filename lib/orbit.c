@@ -12,6 +12,10 @@
 #include <gsl/gsl_min.h>
 #include <gsl/gsl_multiroots.h>
 
+/* The noise floor rule of the Newton loop (orbit.h): a residual below
+ * FLOOR_TOL times the target that no longer halves is converged. */
+#define FLOOR_TOL 10
+
 /* Largest sizes: y = (q, qd), the sensitivity S of y to (y(0), Tm). */
 #define NY (2 * DL_MAX_DOF)
 #define NP (NY + 1)
@@ -105,7 +109,10 @@ static int rhs(double t, const double *u, double *du, void *user)
 	return 0;
 }
 
-/* Integrate one period from y0 with torque Tm; y(T) and S(T) out. */
+/* Integrate one period from y0 with torque Tm; y(T) and S(T) out.  (The
+ * residual alone, hybridsj's trial steps, could integrate the 2n states
+ * without S: 20 % faster on a sweep, but its steps are not those of the
+ * Jacobian's integration, and the mismatch moves Tm_req by 5e-9.) */
 static int period(shoot *s, double T, const double *y0, double *yT, double *ST)
 {
 	int N = s->N, P = N + 1, nu = N + N * P;
@@ -240,13 +247,26 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 		code = e ? e->code : DL_ENUM;
 		goto out;
 	}
-	do {
-		iter++;
-		status = gsl_multiroot_fdfsolver_iterate(sol);
-		if (status)
-			break;
-		status = gsl_multiroot_test_residual(sol->f, opts->tol);
-	} while (status == GSL_CONTINUE && iter < opts->max_iter);
+	{
+		double rlast = INFINITY;
+		do {
+			double r = 0;
+			iter++;
+			status = gsl_multiroot_fdfsolver_iterate(sol);
+			if (status)
+				break;
+			status = gsl_multiroot_test_residual(sol->f, opts->tol);
+			/* at the integration's noise floor (orbit.h: floor): within
+			 * FLOOR_TOL of the target and no longer halving, more
+			 * iterations only wander in the noise (hybridsj would take
+			 * ten of them to say "no progress") */
+			for (int i = 0; i < N; i++)
+				r = fmax(r, fabs(gsl_vector_get(sol->f, i)));
+			if (status == GSL_CONTINUE && r < FLOOR_TOL * opts->tol && r > 0.5 * rlast)
+				status = GSL_SUCCESS;
+			rlast = r;
+		} while (status == GSL_CONTINUE && iter < opts->max_iter);
+	}
 	{
 		double rmax = 0;
 		for (int i = 0; i < N; i++)
@@ -331,6 +351,28 @@ out:
 	if (code != DL_OK)
 		dl_orbit_free(o);
 	return code;
+}
+
+int dl_orbit_predict(const dl_orbit *a, const dl_orbit *b, double Omega, dl_orbit *g, dl_err *e)
+{
+	int n = a->n, sec = b && b->q && b->n == n && b->Omega != a->Omega;
+	double w = sec ? (Omega - a->Omega) / (a->Omega - b->Omega) : 0;
+	memset(g, 0, sizeof *g);
+	if (!(g->q = malloc(3 * (size_t)n * sizeof *g->q)))
+		return dl_err_set(e, DL_ENOMEM, "orbit: out of memory");
+	g->qd = g->q + n;
+	g->qdd = g->qd + n;
+	g->n = n;
+	g->ns = 1;
+	g->Omega = sec ? Omega : a->Omega;  /* without a secant, find_from scales a's rates */
+	g->T = M_PI / g->Omega;
+	g->Tm = a->Tm + (sec ? w * (a->Tm - b->Tm) : 0);
+	for (int i = 0; i < n; i++) {
+		g->q[i] = a->q[i] + (sec ? w * (a->q[i] - b->q[i]) : 0);
+		g->qd[i] = a->qd[i] + (sec ? w * (a->qd[i] - b->qd[i]) : 0);
+		g->qdd[i] = 0;
+	}
+	return DL_OK;
 }
 
 void dl_orbit_free(dl_orbit *o)

@@ -34,6 +34,10 @@
  *   max_iter     50 Newton (hybridsj) iterations: from the steady spin it
  *                converges in 4-10 (docs/sommerfeld.md).
  *   tol          1e-9: target of the largest scaled residual component.
+ *   floor        a residual below 10 tol that an iteration no longer
+ *                halves is taken as converged: the integration noise in
+ *                the residual is 1e-10 to 2e-9 scaled (higher at high
+ *                speed), and below 10 tol Newton only wanders in it.
  *   accept       1e-7: hybridsj may stop "without progress" (or at
  *                max_iter) once the residual is at the integration noise
  *                floor, about 1e-10 scaled: accepted within 100 times the
@@ -104,6 +108,13 @@ void dl_orbit_free(dl_orbit *o);
  * without samples: the steady spin. */
 int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *guess, const dl_orbit_opts *opts,
                        dl_orbit *o, dl_err *e);
+
+/* The secant predictor of a continuation: the initial state and torque of
+ * the orbits a (the nearer) and b linearly extrapolated in Omega to Omega,
+ * as a guess for dl_orbit_find_from (g: one sample, its Omega = Omega;
+ * dl_orbit_free).  When b has no samples (the sweep's second point) g is
+ * a's copy.  DL_ENOMEM only. */
+int dl_orbit_predict(const dl_orbit *a, const dl_orbit *b, double Omega, dl_orbit *g, dl_err *e);
 
 /* Floquet multipliers of the orbit (eigenvalues of Phi, 2n of them), the
  * one closest to 1 (the phase of the rotation) removed from the

@@ -156,6 +156,20 @@ static void capture(dl_writer *w, const double *W, const double *Treq, long n, d
 		dl_writer_meta_double(w, "capture_Omega", Wc);
 }
 
+/* The orbit at W continued from the sweep's last two (prev[0] the
+ * nearer; none yet: the steady spin), by the secant predictor. */
+static int next_orbit(const dl_model *m, double W, const dl_orbit_opts *oo, const dl_orbit prev[2], dl_orbit *o,
+                      dl_err *e)
+{
+	dl_orbit g = {0};
+	int code;
+	if (prev[0].q && (code = dl_orbit_predict(&prev[0], &prev[1], W, &g, e)) != DL_OK)
+		return code;
+	code = dl_orbit_find_from(m, W, DL_ORBIT_MIN_SAMPLES, &g, oo, o, e);
+	dl_orbit_free(&g);
+	return code;
+}
+
 int main(int argc, char **argv)
 {
 	options o = {.from = DEFAULT_FROM, .to = DEFAULT_TO, .step = DEFAULT_STEP, .digits = 17};
@@ -163,7 +177,7 @@ int main(int argc, char **argv)
 	dl_model m;
 	dl_err e = {0};
 	dl_writer *w = NULL;
-	dl_orbit prev = {0}, prevt = {0};
+	dl_orbit prev[2] = {{0}}, prevt[2] = {{0}};  /* the last two orbits of each curve */
 	dl_orbit_opts oo;
 	int code, dc;
 	long npts;
@@ -206,24 +220,26 @@ int main(int argc, char **argv)
 		double smu, mmu;
 		W[i] = o.from + i * o.step;
 		dl_orbit orbt;
-		if ((code = dl_orbit_find_from(&m, W[i], DL_ORBIT_MIN_SAMPLES, &prev, &oo, &orb, &e)) != DL_OK ||
+		if ((code = next_orbit(&m, W[i], &oo, prev, &orb, &e)) != DL_OK ||
 		    (code = dl_orbit_multipliers(&orb, mu, &smu, &mmu, &e)) != DL_OK) {
 			dl_err_prefix(&e, "Omega = %g rad/s", W[i]);
 			goto out;
 		}
 		Treq[i] = orb.Tm;
 		double row[8] = {W[i], orb.Tm, smu, mmu, mmu < 1 + DL_ORBIT_STABLE_TOL, orb.iterations, kv * orb.Tm, 0};
-		dl_orbit_free(&prev);
-		prev = orb;
+		dl_orbit_free(&prev[1]);
+		prev[1] = prev[0];
+		prev[0] = orb;
 		if (dc) {  /* the torque drive's orbit, for the quasi-static estimate */
-			if ((code = dl_orbit_find_from(&m, W[i], DL_ORBIT_MIN_SAMPLES, &prevt, NULL, &orbt, &e)) != DL_OK) {
+			if ((code = next_orbit(&m, W[i], NULL, prevt, &orbt, &e)) != DL_OK) {
 				dl_err_prefix(&e, "Omega = %g rad/s (torque drive)", W[i]);
 				goto out;
 			}
 			row[7] = kv * (orbt.Tm + oo.c_in * W[i]);
 			dmax = fmax(dmax, fabs(row[7] - row[6]));
-			dl_orbit_free(&prevt);
-			prevt = orbt;
+			dl_orbit_free(&prevt[1]);
+			prevt[1] = prevt[0];
+			prevt[0] = orbt;
 		}
 		dl_writer_row(w, row, dc ? 8 : 6);
 	}
@@ -237,8 +253,10 @@ int main(int argc, char **argv)
 		dl_writer_meta_double(w, "max_abs_V_line_minus_V_req", dmax);
 	}
 out:
-	dl_orbit_free(&prev);
-	dl_orbit_free(&prevt);
+	for (int k = 0; k < 2; k++) {
+		dl_orbit_free(&prev[k]);
+		dl_orbit_free(&prevt[k]);
+	}
 	code = dl_cli_exit(w, code, &e);
 	free(W);
 	free(Treq);
