@@ -83,7 +83,7 @@ echo "#    error = max over the 20 001 samples of |dphi - ref| / max |ref|, ref 
 echo "#    rtol 1e-13, atol 1e-17 (the peer's DOP853 at rtol 1e-12 checks that both codes"
 echo "#    integrate the same model).  Peer: DOP853 at rtol 1e-8, atol 1e-12, its integration"
 echo "#    alone (best of 2); ours: the whole process writing its 1 kHz stream (best of 3), at the"
-echo "#    loosest rtol of a ladder (atol = 1e-4 rtol) whose error is at most the peer's."
+echo "#    fastest of the settings below (atol = 1e-4 rtol) whose error is at most the peer's."
 "$BIN/simulate" --set delta0_deg=15 --t-end 20 --rtol 1e-13 --atol 1e-17 > "$tmp/ref20.txt"
 grep -v '^#' "$tmp/ref20.txt" | awk '{ print $3 }' > "$tmp/ref20.dphi"
 err20() {  # err20 FILE: the relative error of a one-column dphi file against the reference
@@ -101,20 +101,26 @@ done
 prhs=$(head -n 1 "$tmp/p20" | cut -d' ' -f2)
 tail -n +2 "$tmp/p20" > "$tmp/p20.dphi"
 perr=$(err20 "$tmp/p20.dphi")
-printf '%-22s %10s %10s %10s\n' run seconds rhs_evals error
-printf '%-22s %10.3f %10s %10s\n' "peer DOP853 1e-8" "$pbest" "$prhs" "$perr"
+printf '%-30s %10s %10s %10s\n' run seconds rhs_evals error
+printf '%-30s %10.3f %10s %10s\n' "peer DOP853 1e-8" "$pbest" "$prhs" "$perr"
 pick= pickw=
-for r in 2e-9 1e-9 5e-10 2e-10 1e-10 5e-11; do
+# method:rtol[:max-order]; the pick is the fastest run as accurate as the peer
+for cfg in cvode-adams:2e-9 cvode-adams:1e-9 cvode-adams:5e-10 cvode-adams:2e-10 cvode-adams:1e-10 \
+	cvode-adams:1e-9:6 cvode-adams:5e-10:6 cvode-adams:1e-9:7 cvode-bdf:1e-10 cvode-bdf:5e-11 \
+	arkode-erk:1e-7 arkode-erk:5e-8; do
+	m=${cfg%%:*} r=${cfg#*:} o=
+	case $r in *:*) o=${r#*:} r=${r%%:*} ;; esac
 	a=$(echo "$r" | awk '{ printf "%g", $1 * 1e-4 }')
-	w=$(best sh -c "'$BIN/simulate' --set delta0_deg=15 --t-end 20 --rtol $r --atol $a --stats -o '$tmp/o20.txt' 2> '$tmp/st20'")
+	w=$(best sh -c "'$BIN/simulate' --set delta0_deg=15 --t-end 20 --method $m --rtol $r --atol $a ${o:+--max-order $o} --stats -o '$tmp/o20.txt' 2> '$tmp/st20'")
 	grep -v '^#' "$tmp/o20.txt" | awk '{ print $3 }' > "$tmp/o20.dphi"
 	e=$(err20 "$tmp/o20.dphi")
 	ev=$(sed -n 's/.* \([0-9]*\) rhs evaluations.*/\1/p' "$tmp/st20")
-	printf '%-22s %10.3f %10s %10s\n' "ours cvode-adams $r" "$w" "$ev" "$e"
-	if [ -z "$pick" ] && [ "$(echo "$e" | awk -v p="$perr" '{ print ($1 <= p) }')" -eq 1 ]; then pick=$r pickw=$w; fi
+	printf '%-30s %10.3f %10s %10s\n' "ours $m $r${o:+ q<=$o}" "$w" "$ev" "$e"
+	if [ "$(echo "$e" | awk -v p="$perr" '{ print ($1 <= p) }')" -eq 1 ] &&
+		{ [ -z "$pick" ] || [ "$(echo "$w < $pickw" | bc -l)" -eq 1 ]; }; then pick="$m $r${o:+ q<=$o}" pickw=$w; fi
 done
 if [ -n "$pick" ]; then
-	printf 'simulate vs DOP853 at equal accuracy (ours rtol %s): ratio %.1fx (goal 30x)\n' "$pick" "$(echo "$pbest / $pickw" | bc -l)"
+	printf 'simulate vs DOP853 at equal accuracy (ours %s): ratio %.1fx (goal 30x)\n' "$pick" "$(echo "$pbest / $pickw" | bc -l)"
 else
 	echo "simulate vs DOP853 at equal accuracy: no rung of the ladder is as accurate as the peer"
 fi
