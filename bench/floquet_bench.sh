@@ -54,15 +54,18 @@ done
 par="$top/datasets/params/supercritical.par"
 "$BIN/linearize" -p "$par" --omega 300 -o "$tmp/d.ltv"
 # A 200-point natural-frequency curve (delta0 = 0..45) and a Campbell
-# diagram (Omega = 20..600 step 10), per point linearize + tool processes,
-# as scripts/ch4-sweep runs them; the shares come from the tools' headers.
+# diagram (Omega = 20..600 step 10), per point linearize + tool processes
+# (the seed form's loop in scripts/ch4-sweep still runs so); the shares come
+# from the tools' --timings lines ("tool: time: what X s, what Y s").
 curve() {  # curve floquet|hill
 	awk 'BEGIN { for (j = 0; j < 200; j++) printf "%.10g\n", 45 * j / 199 }' >"$tmp/ds"
 	t0=$(date +%s.%N)
+	: >"$tmp/times"
 	while read -r d; do
 		"$BIN/linearize" -p "$par" --set "delta0_deg=$d" --omega 300 -o "$tmp/c.ltv"
-		if [ "$1" = floquet ]; then "$BIN/floquet" "$tmp/c.ltv"; else "$BIN/harmonic-balance" -H 8 "$tmp/c.ltv"; fi
-	done <"$tmp/ds" | grep '^# time:' >"$tmp/times"
+		if [ "$1" = floquet ]; then "$BIN/floquet" --timings "$tmp/c.ltv"; else "$BIN/harmonic-balance" --timings -H 8 "$tmp/c.ltv"; fi \
+			2>>"$tmp/times" >/dev/null
+	done <"$tmp/ds"
 	t1=$(date +%s.%N)
 	awk -v wall="$(calc "$t1 - $t0")" -v what="$1" '
 	{ gsub(/,/, ""); a += $4; b += $(NF - 1) }
@@ -73,11 +76,12 @@ curve() {  # curve floquet|hill
 curve floquet
 curve hill
 t0=$(date +%s.%N)
+: >"$tmp/times"
 for w in $(seq 20 10 600); do
 	ns=$(awk -v w="$w" 'BEGIN { n = 64; while (n < 2513 / w) n *= 2; print n }')
 	"$BIN/linearize" -p "$par" --omega "$w" -o "$tmp/c.ltv"
-	"$BIN/floquet" --mode-samples "$ns" "$tmp/c.ltv"
-done | grep '^# time:' >"$tmp/times"
+	"$BIN/floquet" --timings --mode-samples "$ns" "$tmp/c.ltv" 2>>"$tmp/times" >/dev/null
+done
 t1=$(date +%s.%N)
 awk -v wall="$(calc "$t1 - $t0")" '{ gsub(/,/, ""); a += $4; b += $(NF - 1) }
 	END { printf "campbell floquet 59 points  wall %.3g s  integration %.3g s (%.0f%%)  eig+modes %.3g s (%.0f%%)\n",

@@ -6,13 +6,14 @@ $(BUILD)/bench/rhs_floor: bench/rhs_floor.c $(LIBDL)
 
 bench-sim: all $(BUILD)/bench/rhs_floor
 	@mkdir -p $(OUT)
-	BIN=$(BUILD)/bin FLOOR=$(BUILD)/bench/rhs_floor bench/sim_bench.sh | tee $(OUT)/bench-sim.txt
+	BIN=$(BUILD)/bin FLOOR=$(BUILD)/bench/rhs_floor bench/sim_bench.sh > $(OUT)/bench-sim.txt.tmp
+	@mv $(OUT)/bench-sim.txt.tmp $(OUT)/bench-sim.txt && cat $(OUT)/bench-sim.txt
 # bench's own recipe runs after every bench-* it depends on (the mk files
 # add them): the two kernel ratios of issue 11, from their files
 bench: bench-sim
 	@echo "# make bench: kernel ratios against the SciPy peers (out/bench-sim.txt, out/bench-ltv.txt)"
-	@grep -h 'at equal accuracy' $(OUT)/bench-sim.txt
-	@grep -h ' floquet gauss ' $(OUT)/bench-ltv.txt
+	@grep -h '^simulate vs DOP853 at equal accuracy' $(OUT)/bench-sim.txt
+	@grep -h '^[a-z]* floquet gauss ' $(OUT)/bench-ltv.txt
 
 # the time budget of the experiments (scripts/bench-experiments): every
 # group from scratch in $(BUILD)/bench-out, the table in $(OUT).  The

@@ -75,6 +75,7 @@ tables: table-drives
 # item 7: a drive with states against the constant torque, cost per step
 bench-drive: $(BUILD)/bin/simulate
 	@mkdir -p $(OUT)
-	BIN=$(BUILD)/bin bench/drive_bench.sh | tee $(OUT)/bench-drive.txt
+	BIN=$(BUILD)/bin bench/drive_bench.sh > $(OUT)/bench-drive.txt.tmp
+	@mv $(OUT)/bench-drive.txt.tmp $(OUT)/bench-drive.txt && cat $(OUT)/bench-drive.txt
 bench: bench-drive
 .PHONY: figures-drives table-drives docs-drives bench-drive

@@ -8,5 +8,6 @@ $(BUILD)/bench/dggev_bare $(BUILD)/bench/floquet_time: $(BUILD)/bench/%: bench/%
 	$(CC) $(CPPFLAGS_ALL) $(CFLAGS_ALL) $< $(LIBDL) $(LDLIBS_ALL) -o $@
 bench-ltv: all $(BUILD)/bench/dggev_bare $(BUILD)/bench/floquet_time
 	@mkdir -p $(OUT)
-	DGGEV=$(BUILD)/bench/dggev_bare FT=$(BUILD)/bench/floquet_time bench/floquet_bench.sh $(BUILD)/bin | tee $(OUT)/bench-ltv.txt
+	DGGEV=$(BUILD)/bench/dggev_bare FT=$(BUILD)/bench/floquet_time bench/floquet_bench.sh $(BUILD)/bin > $(OUT)/bench-ltv.txt.tmp
+	@mv $(OUT)/bench-ltv.txt.tmp $(OUT)/bench-ltv.txt && cat $(OUT)/bench-ltv.txt
 .PHONY: bench-ltv
