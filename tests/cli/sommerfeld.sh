@@ -41,5 +41,15 @@ awk '!/^#/ { d = $7 - $8; if (d < 0) d = -d; if (d > 1e-3 * $7) bad = 1; n++ } E
 t_ok $? "dc at 200-220 rad/s, 25 deg: V_req and the motor line of the torque drive's Tm_req agree to 0.1 %"
 awk '/^# capture_Omega = / { exit !($4 > 200 && $4 < 210) }' "$T_TMP/v"
 t_ok $? "5 V is captured between 200 and 210 rad/s (V_req crosses 5 V there)"
+# the 40-degree supercritical curve through its resonance, as figures-sommerfeld
+# runs it: it failed at 328 rad/s (a trial step's period failed after the
+# residual was at the noise floor), and without the secant predictor and the
+# floor rule its resonance points took 20-46 Newton iterations
+"$S" -p "$P/supercritical.par" --set delta0_deg=40 --from 20 --to 600 --step 4 >"$T_TMP/d40" 2>"$T_TMP/d40.err"
+t_ok $? "40 deg, 20..600 rad/s: the whole curve ($(head -c 200 "$T_TMP/d40.err"))"
+awk '!/^#/ { n++; if ($6 > m) m = $6 } END { exit !(n == 146 && m <= 10) }' "$T_TMP/d40"
+t_ok $? "40 deg: 146 speeds, at most 10 Newton iterations at any"
+awk '!/^#/ && $1 == 328 { exit !($2 > 803.72 && $2 < 803.74) }' "$T_TMP/d40"
+t_ok $? "40 deg: Tm_req(328 rad/s) = 803.73 N m (the point that failed; 803.7292985567886 by the code of b5b390a, which got through it)"
 t_run "sommerfeld --drive pid refused" 2 "the orbits are those of a constant torque or a constant voltage" "$DL_BIN/sommerfeld" --drive pid
 t_done
