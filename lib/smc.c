@@ -36,7 +36,79 @@ void dl_smc_free(dl_smc *d)
 	memset(d, 0, sizeof *d);
 }
 
+/* The reduced LQR from weights on the full state (smc.h,
+ * dl_smc_design_state): Qz = T Qx T' = [Q11 N; N' Q22], the cross term
+ * removed by X = Q22^-1 N': the standard problem (A11 - A12 X, A12,
+ * Q11 - N X, Q22), whose gain K0 gives K = K0 + X. */
+static int lqr_state(dl_smc *d, const double *Qx, dl_err *e)
+{
+	int n = d->n, m = d->m, r = d->r, code, *piv = malloc((size_t)m * sizeof *piv);
+	size_t nn = (size_t)n * n;
+	double *w = malloc((2 * nn + 3 * (size_t)r * r + 3 * (size_t)r * m + 2 * (size_t)m * m) * sizeof *w);
+	double *tq, *Qz, *Q11, *N, *Rz, *Rl, *X, *Ah, *Qh;
+	if (!w || !piv) {
+		free(w);
+		free(piv);
+		return dl_err_set(e, DL_ENOMEM, "out of memory for the state weights");
+	}
+	tq = w;
+	Qz = tq + nn;
+	Q11 = Qz + nn;
+	Ah = Q11 + (size_t)r * r;
+	Qh = Ah + (size_t)r * r;
+	N = Qh + (size_t)r * r;
+	X = N + (size_t)r * m;
+	Rz = X + (size_t)r * m;
+	Rl = Rz + (size_t)m * m;
+	dl_mat_mul(n, n, n, 1, d->T, 0, Qx, 0, 0, tq);
+	dl_mat_mul(n, n, n, 1, tq, 0, d->T, 1, 0, Qz);
+	sub(Qz, n, 0, r, 0, r, Q11);
+	sub(Qz, n, 0, r, r, m, N);
+	sub(Qz, n, r, m, r, m, Rz);
+	for (int i = 0; i < m; i++)  /* X = Q22^-1 N' */
+		for (int j = 0; j < r; j++)
+			X[i + (long)j * m] = N[j + (long)i * r];
+	memcpy(Rl, Rz, (size_t)m * m * sizeof *Rl);
+	if (dl_eig_solve(m, r, Rl, X, piv) != 0) {
+		code = dl_err_set(e, DL_EDATA, "state weights: the virtual input's weight Q22 = T2 Q_x T2' is singular "
+		                  "(give the rates, which the input drives, weights > 0)");
+		goto out;
+	}
+	memcpy(Ah, d->A11, (size_t)r * r * sizeof *Ah);
+	dl_mat_mul(r, r, m, -1, d->A12, 0, X, 0, 1, Ah);
+	memcpy(Qh, Q11, (size_t)r * r * sizeof *Qh);
+	dl_mat_mul(r, r, m, -1, N, 0, X, 0, 1, Qh);
+	for (int i = 0; i < r; i++)  /* symmetric to rounding: make it exactly so */
+		for (int j = 0; j < i; j++)
+			Qh[i + (long)j * r] = Qh[j + (long)i * r] = 0.5 * (Qh[i + (long)j * r] + Qh[j + (long)i * r]);
+	code = dl_lqr(DL_MAT(r, r, Ah), DL_MAT(r, m, d->A12), DL_MAT(r, r, Qh), DL_MAT(m, m, Rz), d->K, d->poles, d->P,
+	              &d->care, e);
+	if (code == DL_OK)
+		for (size_t k = 0; k < (size_t)m * r; k++)
+			d->K[k] += X[k];
+out:
+	free(w);
+	free(piv);
+	return code;
+}
+
+static int design(dl_mat A, dl_mat B, dl_mat Q, dl_mat R, const double *Qx, dl_smc *d, dl_err *e);
+
 int dl_smc_design(dl_mat A, dl_mat B, dl_mat Q, dl_mat R, dl_smc *d, dl_err *e)
+{
+	return design(A, B, Q, R, NULL, d, e);
+}
+
+int dl_smc_design_state(dl_mat A, dl_mat B, dl_mat Qx, dl_smc *d, dl_err *e)
+{
+	int code;
+	memset(d, 0, sizeof *d);
+	if ((code = dl_mat_check(A, A.rows, A.rows, "A", e)) || (code = dl_mat_check(Qx, A.rows, A.rows, "Q_x", e)))
+		return code;
+	return design(A, B, DL_MAT_NONE, DL_MAT_NONE, Qx.v, d, e);
+}
+
+static int design(dl_mat A, dl_mat B, dl_mat Q, dl_mat R, const double *Qx, dl_smc *d, dl_err *e)
 {
 	int code, n, m, r, *piv = NULL;
 	double *w = NULL, *Qf = NULL, *Rf, *t1, *t2, *tb, *ta, *sx, *sv, *Iq = NULL, *Ir = NULL;
@@ -119,12 +191,14 @@ int dl_smc_design(dl_mat A, dl_mat B, dl_mat Q, dl_mat R, dl_smc *d, dl_err *e)
 	sub(d->At, n, r, m, r, m, d->A22);
 
 	/* LQR on (A11, A12) */
-	if ((!Q.v && !(Iq = identity(r))) || (!R.v && !(Ir = identity(m)))) {
+	if (Qx)
+		code = lqr_state(d, Qx, e);
+	else if ((!Q.v && !(Iq = identity(r))) || (!R.v && !(Ir = identity(m)))) {
 		code = dl_err_set(e, DL_ENOMEM, "out of memory for the default weights");
 		goto fail;
-	}
-	code = dl_lqr(DL_MAT(r, r, d->A11), DL_MAT(r, m, d->A12), Q.v ? Q : DL_MAT(r, r, Iq), R.v ? R : DL_MAT(m, m, Ir),
-	              d->K, d->poles, d->P, &d->care, e);
+	} else
+		code = dl_lqr(DL_MAT(r, r, d->A11), DL_MAT(r, m, d->A12), Q.v ? Q : DL_MAT(r, r, Iq),
+		              R.v ? R : DL_MAT(m, m, Ir), d->K, d->poles, d->P, &d->care, e);
 	if (code) {
 		dl_err_prefix(e, "reduced-order pair (A11, A12) (%d states, %d virtual inputs)", r, m);
 		goto fail;

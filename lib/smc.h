@@ -95,6 +95,15 @@ typedef struct dl_smc {
  * DL_EDATA (B_N of rank < m, weights, (A11, A12) not stabilisable), DL_ENUM,
  * DL_ENOMEM. */
 int dl_smc_design(dl_mat A, dl_mat B, dl_mat Q, dl_mat R, dl_smc *d, dl_err *e);
+/* The same with the weights on the full state x (Q_x n x n, symmetric
+ * PSD), as a designer states them (Utkin and Young's choice; Edwards and
+ * Spurgeon 4.2.2): the integral of x' Q_x x over the sliding motion.  In
+ * the regular form z = T x, T Q_x T' = [Q11 N; N' Q22]: the reduced LQR
+ * minimises z1' Q11 z1 + 2 z1' N z2 + z2' Q22 z2 with z2 the virtual input,
+ * K = Q22^-1 (A12' P + N').  Q22 must be positive definite (weights on the
+ * states the input drives); DL_EDATA otherwise.  d->P is the Riccati
+ * solution of the problem with the cross term removed (the same P). */
+int dl_smc_design_state(dl_mat A, dl_mat B, dl_mat Qx, dl_smc *d, dl_err *e);
 void dl_smc_free(dl_smc *d);
 
 /* Aeq = A - B (S B)^-1 S A (n x n, caller's array): the motion on s = 0

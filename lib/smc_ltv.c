@@ -397,9 +397,17 @@ int dl_smc_ltv_design_run(const dl_ltv *L, const dl_smc_ltv_opts *o, dl_smc_ltv_
 		Q[i + i * r] = o->q ? o->q[i] : 1;
 	for (int i = 0; i < m; i++)
 		R[i + i * m] = o->r ? o->r[i] : 1;
-	if ((code = dl_smc_ltv_mean(L, res->A, res->B, res->F0, e)) != DL_OK ||
-	    (code = dl_smc_design(DL_MAT(nx, nx, res->A), DL_MAT(nx, m, res->B), DL_MAT(r, r, Q), DL_MAT(m, m, R), &res->d,
-	                          e)) != DL_OK)
+	if ((code = dl_smc_ltv_mean(L, res->A, res->B, res->F0, e)) != DL_OK)
+		return code;
+	if (o->qx) {
+		double Qx[4 * DL_LTV_MAXDOF * DL_LTV_MAXDOF] = {0};
+		for (int i = 0; i < nx; i++)
+			Qx[i + i * nx] = o->qx[i];
+		code = dl_smc_design_state(DL_MAT(nx, nx, res->A), DL_MAT(nx, m, res->B), DL_MAT(nx, nx, Qx), &res->d, e);
+	} else
+		code = dl_smc_design(DL_MAT(nx, nx, res->A), DL_MAT(nx, m, res->B), DL_MAT(r, r, Q), DL_MAT(m, m, R), &res->d,
+		                     e);
+	if (code != DL_OK)
 		return code;
 	if (o->C && (code = dl_smc_output(DL_MAT(nx, nx, res->A), DL_MAT(nx, m, res->B), DL_MAT(o->p, nx, o->C), &res->d,
 	                                  &res->of, e)) != DL_OK)

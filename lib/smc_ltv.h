@@ -112,6 +112,8 @@ int dl_smc_law_read(const char *path, dl_smc_law *law, dl_reader **hdr, dl_err *
 typedef struct dl_smc_ltv_opts {
 	const double *q;       /* diagonal of Q (r = nx - m values); NULL: I */
 	const double *r;       /* diagonal of R (m values); NULL: I */
+	const double *qx;      /* diagonal of Q_x on the full state x (nx values), instead of q and r:
+	                          dl_smc_design_state; NULL: q, r */
 	const double *C;       /* outputs y = C x, p x nx column-major; NULL: no output check */
 	int p;
 	const double *omegas;  /* design speeds for the bounds and the Floquet check [rad/s] */

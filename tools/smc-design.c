@@ -2,7 +2,7 @@
  * 7.5) designed on a periodic linear model with an input.
  *
  * Synopsis
- *   smc-design [--q LIST] [--r R] [--outputs LIST] [--omega-range LO:HI]
+ *   smc-design [--q LIST] [--r R | --q-state LIST] [--outputs LIST] [--omega-range LO:HI]
  *              [--omega-points N] [--sigma S] [--eps E] [--gamma G]
  *              [--delta-hat0 D] [--times N] [--digits N] [-o FILE] [FILE]
  *
@@ -10,7 +10,9 @@
  *   x = (q - q0, q' - q0'), x' = A x + B_N u + H(t) x + dB_N(t) u + F_N(t):
  *   A, B_N from the mean coefficients, M(t)^-1 exact.  Regular form by QR
  *   (T B_N = [0; B2]), LQR on the reduced pair (A11, A12) with Q =
- *   diag(--q), R = diag(--r) (defaults I), S = B2^-1 [K I] T (S B_N = I).
+ *   diag(--q), R = diag(--r) (defaults I), or from weights on the full
+ *   state, Q_x = diag(--q-state) (lib/smc.h dl_smc_design_state), S =
+ *   B2^-1 [K I] T (S B_N = I).
  *   Law (the seed's 5.40; simulate --drive smc|smc-dc):
  *     u = -lambda s - k sat(s / eps),  s = S x,  k = (alpha1 + alpha2 dhat) / L + sigma,
  *     dhat' = gamma max(|s| - eps, 0)  (the adaptive bound, a state)
@@ -50,8 +52,8 @@
 
 typedef struct {
 	dl_smc_ltv_opts so;
-	double q[MAXL], r[MAXL], lo, hi, gamma, omegas[64], C[MAXL * MAXL];
-	int nq, nr, npoints, have_range, digits;
+	double q[MAXL], r[MAXL], qx[MAXL], lo, hi, gamma, omegas[64], C[MAXL * MAXL];
+	int nq, nr, nqx, npoints, have_range, digits;
 	const char *outputs, *in, *out;
 } options;
 
@@ -62,6 +64,9 @@ static void usage(FILE *f)
 	        "Sliding-mode / LQR design on a periodic linear model with an input (linearize --drive).\n\n"
 	        "  --q LIST                diagonal of the reduced LQR's Q, one value or nx - m (default 1)\n"
 	        "  --r R                   its R (default 1)\n"
+	        "  --q-state LIST          instead, weights on the full state x = (q - q0, q' - q0'), one value or\n"
+	        "                          2 ndof (phi, delta, twist, then their rates); the rates the input drives\n"
+	        "                          need weights > 0\n"
 	        "  --outputs LIST          measured states for the output-feedback check, of phi, dphi, delta,\n"
 	        "                          ddelta, twist, dtwist (default phi,dphi,delta,ddelta: the seed's)\n"
 	        "  --omega-range LO:HI     design speeds for the bounds and the Floquet check [rad/s]\n"
@@ -79,7 +84,7 @@ static void usage(FILE *f)
 	        "Example: linearize -p datasets/params/supercritical.par --omega 300 --drive torque | smc-design\n");
 }
 
-enum { O_Q = 256, O_R, O_OUTPUTS, O_RANGE, O_POINTS, O_SIGMA, O_EPS, O_GAMMA, O_DHAT, O_TIMES, O_DIGITS, O_LAMBDA };
+enum { O_Q = 256, O_R, O_QX, O_OUTPUTS, O_RANGE, O_POINTS, O_SIGMA, O_EPS, O_GAMMA, O_DHAT, O_TIMES, O_DIGITS, O_LAMBDA };
 
 static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
@@ -87,6 +92,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 	switch (c) {
 	case O_Q: return dl_cli_list("q", arg, 0, o->q, MAXL, &o->nq, e) == 0 ? 1 : -1;
 	case O_R: return dl_cli_list("r", arg, 0, o->r, MAXL, &o->nr, e) == 0 ? 1 : -1;
+	case O_QX: return dl_cli_list("q-state", arg, 0, o->qx, MAXL, &o->nqx, e) == 0 ? 1 : -1;
 	case O_OUTPUTS: o->outputs = arg; return 1;
 	case O_RANGE: return (o->have_range = dl_cli_interval("omega-range", arg, 0, &o->lo, &o->hi, e) == 0) ? 1 : -1;
 	case O_POINTS: return dl_cli_int("omega-points", arg, 1, 64, &o->npoints, e) == 0 ? 1 : -1;
@@ -98,13 +104,16 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 	case O_TIMES: return dl_cli_int("times", arg, 2, 1 << 16, &o->so.nt, e) == 0 ? 1 : -1;
 	case O_DIGITS: return dl_cli_digits(arg, &o->digits, e) == 0 ? 1 : -1;
 	case 'o': o->out = arg; return 1;
-	case DL_OPT_END: return 1;
+	case DL_OPT_END:
+		if (o->nqx && (o->nq || o->nr))
+			return dl_err_set(e, DL_EUSAGE, "--q-state weighs the full state: it excludes --q and --r"), -1;
+		return 1;
 	}
 	return 0;
 }
 
 static const struct option longopts[] = {
-	{"q", 1, 0, O_Q}, {"r", 1, 0, O_R}, {"outputs", 1, 0, O_OUTPUTS}, {"omega-range", 1, 0, O_RANGE},
+	{"q", 1, 0, O_Q}, {"r", 1, 0, O_R}, {"q-state", 1, 0, O_QX}, {"outputs", 1, 0, O_OUTPUTS}, {"omega-range", 1, 0, O_RANGE},
 	{"omega-points", 1, 0, O_POINTS}, {"sigma", 1, 0, O_SIGMA}, {"eps", 1, 0, O_EPS}, {"gamma", 1, 0, O_GAMMA}, {"lambda", 1, 0, O_LAMBDA},
 	{"delta-hat0", 1, 0, O_DHAT}, {"times", 1, 0, O_TIMES}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
 	DL_CLI_LONGOPTS, {0, 0, 0, 0}};
@@ -134,12 +143,16 @@ static void write_design(dl_writer *w, const options *o, const dl_ltv *L, const 
 		pr[i + r] = cimag(d->poles[i]);
 	}
 	dl_writer_meta_matrix(w, "smc.poles", r, 2, pr);  /* (re, im) per row */
-	for (int i = 0; i < r; i++)
-		pr[i] = o->nq ? o->q[i] : 1;
-	dl_writer_meta_matrix(w, "smc.Q_diag", 1, r, pr);
-	for (int i = 0; i < m; i++)
-		pr[i] = o->nr ? o->r[i] : 1;
-	dl_writer_meta_matrix(w, "smc.R_diag", 1, m, pr);
+	if (o->nqx)
+		dl_writer_meta_matrix(w, "smc.Qx_diag", 1, nx, o->qx);
+	else {
+		for (int i = 0; i < r; i++)
+			pr[i] = o->nq ? o->q[i] : 1;
+		dl_writer_meta_matrix(w, "smc.Q_diag", 1, r, pr);
+		for (int i = 0; i < m; i++)
+			pr[i] = o->nr ? o->r[i] : 1;
+		dl_writer_meta_matrix(w, "smc.R_diag", 1, m, pr);
+	}
 	dl_writer_meta_double(w, "smc.max_re_pole", d->max_re_pole);
 	dl_writer_meta_double(w, "smc.tb_err", d->tb_err);
 	dl_writer_meta_double(w, "smc.sb_err", d->sb_err);
@@ -205,6 +218,14 @@ int main(int argc, char **argv)
 	}
 	for (int i = o.nq; o.nq == 1 && i < r; i++)
 		o.q[i] = o.q[0];
+	if (o.nqx != 0 && o.nqx != 1 && o.nqx != 2 * L.n) {
+		code = dl_err_set(&e, DL_EUSAGE, "--q-state has %d values: want 1 or %d (the states of this %d-dof model)", o.nqx,
+		                  2 * L.n, L.n);
+		goto out;
+	}
+	for (int i = o.nqx; o.nqx == 1 && i < 2 * L.n; i++)
+		o.qx[i] = o.qx[0];
+	o.so.qx = o.nqx ? o.qx : NULL;
 	o.so.q = o.nq ? o.q : NULL;
 	o.so.r = o.nr ? o.r : NULL;
 	{

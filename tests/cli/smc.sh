@@ -72,6 +72,23 @@ t_run "--omega-range with LO > HI" 2 "--omega-range '300:100': want LO:HI with 0
 t_run "--q with an empty item" 2 "--q '1,,2': want 1 to 16 numbers >= 0" "$B/smc-design" --q 1,,2 "$T_TMP/t.f"
 t_run "--r negative" 2 "--r '-1': want 1 to 16 numbers >= 0" "$B/smc-design" --r -1 "$T_TMP/t.f"
 t_run "--q of the wrong length" 2 "--q has 2 values" "$B/smc-design" --q 1,2 "$T_TMP/t.f"
+# weights on the full state (lib/smc.h dl_smc_design_state)
+"$B/smc-design" "$T_TMP/t.f" 2>/dev/null | grep '^# smc.S = ' >"$T_TMP/s_q"
+"$B/smc-design" --q-state 1 "$T_TMP/t.f" 2>/dev/null >"$T_TMP/dqx"
+grep '^# smc.S = ' "$T_TMP/dqx" | awk -v f="$T_TMP/s_q" 'BEGIN { getline l < f; n = split(l, a) }
+	{ for (i = 4; i <= NF; i++) { d = $i - a[i]; if (d < 0) d = -d; s = a[i] < 0 ? -a[i] : a[i]; if (s > m) m = s; if (d > e) e = d } }
+	END { exit !(n > 4 && e <= 1e-12 * m) }' && grep -q '^# smc.Qx_diag = 1 1 1 1 1 1$' "$T_TMP/dqx" && ! grep -q '^# smc.Q_diag' "$T_TMP/dqx"
+t_ok $? "--q-state 1: the surface of Q = I, R = 1 (T orthogonal), Qx_diag in the stream"
+t_run "--q-state with --q" 2 "--q-state weighs the full state: it excludes --q and --r" "$B/smc-design" --q-state 1 --q 2 "$T_TMP/t.f"
+t_run "--q-state of the wrong length" 2 "--q-state has 4 values: want 1 or 6" "$B/smc-design" --q-state 1,1,1,1 "$T_TMP/t.f"
+t_run "--q-state on the angles only" 1 "Q22 = T2 Q_x T2' is singular" "$B/smc-design" --q-state 1,1,1,0,0,0 "$T_TMP/t.f"
+# the voltage design at 35 deg supercritical: with Q = I slowly unstable at
+# 320-420 rad/s (docs/smc.md); a weight of 10 on the input angle's deviation
+# makes it Floquet-stable at every design speed, at the same switching gain
+"$B/linearize" -p "$P" --set delta0_deg=35 --omega 300 --drive dc | "$B/fourier-approx" -n 16 >"$T_TMP/dc35.f"
+"$B/smc-design" --q-state 10,1,1,1,1,1 --omega-range 20:420 --omega-points 5 "$T_TMP/dc35.f" 2>/dev/null >"$T_TMP/d35"
+awk '/^# closed_loop.stable = / { st = $4 } !/^#/ && NF { n++; if ($8 > m) m = $8 } END { exit !(st == "yes" && n == 5 && m < 0.99) }' "$T_TMP/d35"
+t_ok $? "dc, 35 deg: --q-state 10,1,1,1,1,1 Floquet-stable at 20..420 rad/s (max |mu| < 0.99)"
 t_run "an output that is not a state" 2 "'speed' is not a state" "$B/smc-design" --outputs phi,speed "$T_TMP/t.f"
 
 # ---- simulate --drive smc ----

@@ -197,7 +197,7 @@ static void drive_fn(double t, double *M, double *C, double *K, double *f, void 
 static int linear(const dl_ltv *L, double x0k, int k, double x[NT][6])
 {
 	ltv_ctx c = { L, L->n, {0} };
-	dl_integ_opts io = { DL_CVODE_ADAMS, 1e-12, 1e-16, 0, 0, -1 };
+	dl_integ_opts io = { DL_CVODE_ADAMS, 1e-12, 1e-16, 0, 0, -1, 0 };
 	dl_err e = {0};
 	double y0[6] = {0};
 	dl_integ *it;

@@ -56,7 +56,7 @@ static void test_orbit(const char *pfile, const char *model, double W)
 	plain pl = {&m, o.Tm};
 	memcpy(y0, o.q, n * sizeof *y0);
 	memcpy(y0 + n, o.qd, n * sizeof *y0);
-	dl_integ_opts io = {DL_CVODE_ADAMS, 1e-12, 1e-15, 100000, 0, -1};
+	dl_integ_opts io = {DL_CVODE_ADAMS, 1e-12, 1e-15, 100000, 0, -1, 0};
 	dl_integ *it = dl_integ_alloc(2 * n, plain_rhs, &pl, 0, y0, &io, &e);
 	dl_integ_to_exact(it, o.T, y, &e);
 	dl_integ_free(it);

@@ -142,6 +142,71 @@ static void two_mass(double *A, double *B)
 	B[2] = 1 / m1;
 }
 
+/* dl_smc_design_state: weights on the full state, checked against the
+ * cross-term LQR's own equations (not the cross term's removal the library
+ * uses): with T Q_x T' = [Q11 N; N' Q22], P solves A11'P + P A11 - (P A12 +
+ * N) Q22^-1 (A12'P + N') + Q11 = 0 and K = Q22^-1 (A12'P + N'). */
+static void state_weights(void)
+{
+	dl_err e = { 0 };
+	dl_smc d, d0;
+	double A[16], B[4], I4[16] = { 0 }, Qx[16] = { 0 }, w[4] = { 1, 5, 20, 0.5 };
+	double tq[16], Qz[16], Q11[9], N[3], q22, res[9], g[3], kk[3];
+	two_mass(A, B);
+	for (int i = 0; i < 4; i++)
+		I4[i + 4 * i] = 1;
+	if (dl_smc_design_state(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(4, 4, I4), &d, &e) == DL_OK &&
+	    dl_smc_design(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT_NONE, DL_MAT_NONE, &d0, &e) == DL_OK) {
+		double dk = 0;
+		for (int j = 0; j < 4; j++)
+			dk = fmax(dk, fabs(d.S[j] - d0.S[j]) / dl_mat_maxabs(1, 4, d0.S));
+		ok(dk < 1e-12, "Q_x = I is the reduced Q = I, R = 1 (T is orthogonal): S to %.2g", dk);
+		dl_smc_free(&d);
+		dl_smc_free(&d0);
+	} else
+		ok(0, "Q_x = I: %s", e.msg);
+	for (int i = 0; i < 4; i++)
+		Qx[i + 4 * i] = w[i];
+	if (dl_smc_design_state(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(4, 4, Qx), &d, &e) != DL_OK) {
+		ok(0, "Q_x = diag(1, 5, 20, 0.5): %s", e.msg);
+		return;
+	}
+	dl_mat_mul(4, 4, 4, 1, d.T, 0, Qx, 0, 0, tq);
+	dl_mat_mul(4, 4, 4, 1, tq, 0, d.T, 1, 0, Qz);
+	for (int j = 0; j < 3; j++) {
+		for (int i = 0; i < 3; i++)
+			Q11[i + 3 * j] = Qz[i + 4 * j];
+		N[j] = Qz[j + 4 * 3];
+	}
+	q22 = Qz[3 + 4 * 3];
+	/* g = P A12 + N (3 x 1); residual A11'P + P A11 - g g' / q22 + Q11 */
+	memcpy(g, N, sizeof g);
+	dl_mat_mul(3, 1, 3, 1, d.P, 0, d.A12, 0, 1, g);
+	memcpy(res, Q11, sizeof res);
+	dl_mat_mul(3, 3, 3, 1, d.A11, 1, d.P, 0, 1, res);
+	dl_mat_mul(3, 3, 3, 1, d.P, 0, d.A11, 0, 1, res);
+	dl_mat_mul(3, 3, 1, -1 / q22, g, 0, g, 1, 1, res);
+	double scale = 6 * dl_mat_maxabs(3, 3, d.A11) * dl_mat_maxabs(3, 3, d.P) + dl_mat_maxabs(3, 3, Q11) +
+	               3 * pow(dl_mat_maxabs(3, 1, g), 2) / q22;
+	for (int i = 0; i < 3; i++)
+		kk[i] = g[i] / q22;
+	double dk = fabs(kk[0] - d.K[0]) + fabs(kk[1] - d.K[1]) + fabs(kk[2] - d.K[2]);
+	ok(dl_mat_maxabs(3, 3, res) < 1e-13 * scale && dk < 1e-12 * dl_mat_maxabs(1, 3, kk) && d.max_re_pole < 0,
+	   "Q_x = diag(1, 5, 20, 0.5): P solves the cross-term CARE (max |residual| %.2e of terms %.3g), K = Q22^-1 "
+	   "(A12'P + N') to %.2g, the reduced loop Hurwitz (max Re %.4g)", dl_mat_maxabs(3, 3, res), scale, dk,
+	   d.max_re_pole);
+	check_design("two-mass, state weights", 4, 1, A, B, &d);
+	dl_smc_free(&d);
+	/* weights on the positions only: the input drives v1, the virtual input's weight is 0 */
+	for (int i = 0; i < 16; i++)
+		Qx[i] = 0;
+	Qx[0] = Qx[5] = 1;
+	ok(dl_smc_design_state(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(4, 4, Qx), &d, &e) == DL_EDATA &&
+	   strstr(e.msg, "Q22") != NULL, "Q_x on the positions only refused: %s", e.msg);
+	ok(dl_smc_design_state(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(3, 3, Qx), &d, &e) == DL_EUSAGE,
+	   "Q_x of the wrong size refused: %s", e.msg);
+}
+
 static void zeros_closed_forms(void)
 {
 	dl_err e = { 0 };
@@ -316,6 +381,7 @@ int main(void)
 			dl_smc_free(&d);
 		}
 	}
+	state_weights();
 	zeros_closed_forms();
 	output_checks();
 	refusals();

@@ -139,7 +139,7 @@ static void test_lti_law(void)
 	dl_smc_ltv_opts o = {0};
 	dl_smc_ltv_design D;
 	dl_smc_law law = {0};
-	dl_integ_opts io = {DL_CVODE_BDF, 1e-11, 1e-13, 0, 0, -1};
+	dl_integ_opts io = {DL_CVODE_BDF, 1e-11, 1e-13, 0, 0, -1, 0};
 	double y[3] = {1, 3, 0}, t_reach = -1, p, z1a = 0, z1b = 0, smax_after = 0, dhat_end;
 	plant pl;
 	dl_integ *it;
