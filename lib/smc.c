@@ -8,7 +8,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <gsl/gsl_multimin.h>
+
 #include "eig.h"
+
+/* dl_smc_output_design's simplex: converged when its size is below
+ * OF_SIZE_TOL of the largest |G| entry, at most OF_MAX_ITER iterations
+ * (the objective is a spectral abscissa: non-smooth, so no gradient). */
+#define OF_SIZE_TOL 1e-9
+#define OF_MAX_ITER 5000
 
 /* the nr x nc block at (r0, c0) of X (leading dimension rows) into Y (nr x nc) */
 static void sub(const double *X, int rows, int r0, int nr, int c0, int nc, double *Y)
@@ -475,5 +483,154 @@ out:
 	free(cb);
 	if (code)
 		dl_smc_of_free(of);
+	return code;
+}
+
+/* dl_smc_output_design's objective: the spectral abscissa of the sliding
+ * motion of s = G C x, z1' = (A11 - A12 K_G) z1, K_G = (G C T2')^-1 G C T1'. */
+typedef struct {
+	const dl_smc *d;
+	const double *C;  /* p x n */
+	int p;
+	double *w;        /* scratch: GC (m x n), GCT' (m x n), M (r x r), piv */
+	int *piv;
+	double _Complex *ev;
+} of_ctx;
+
+/* K_G into K (m x r); -1 when G C T2' is singular */
+static int output_gain(const of_ctx *c, const double *G, double *K)
+{
+	const dl_smc *d = c->d;
+	int n = d->n, m = d->m, r = d->r;
+	double *gc = c->w, *gct = gc + (size_t)m * n, *s2 = gct + (size_t)m * n;
+	dl_mat_mul(m, n, c->p, 1, G, 0, c->C, 0, 0, gc);
+	dl_mat_mul(m, n, n, 1, gc, 0, d->T, 1, 0, gct);  /* [G C T1' | G C T2'] */
+	for (int j = 0; j < m; j++)
+		for (int i = 0; i < m; i++)
+			s2[i + (long)j * m] = gct[i + (long)(r + j) * m];
+	memcpy(K, gct, (size_t)m * r * sizeof *K);
+	return dl_eig_solve(m, r, s2, K, c->piv) != 0 ? -1 : 0;
+}
+
+static double output_abscissa(const gsl_vector *x, void *par)
+{
+	const of_ctx *c = par;
+	const dl_smc *d = c->d;
+	int m = d->m, r = d->r;
+	double *K = c->w + 2 * (size_t)m * d->n + (size_t)m * m, *M = K + (size_t)m * r, a = -INFINITY;
+	if (output_gain(c, x->data, K) != 0)
+		return GSL_POSINF;
+	memcpy(M, d->A11, (size_t)r * r * sizeof *M);
+	dl_mat_mul(r, r, m, -1, d->A12, 0, K, 0, 1, M);
+	if (dl_eig_general(r, M, c->ev, NULL, NULL) != DL_OK)
+		return GSL_POSINF;
+	for (int i = 0; i < r; i++)
+		a = fmax(a, creal(c->ev[i]));
+	return isfinite(a) ? a : GSL_POSINF;
+}
+
+int dl_smc_output_design(dl_mat A, dl_mat B, dl_mat C, dl_smc *d, dl_smc_of *of, dl_err *e)
+{
+	int n = d->n, m = d->m, r = d->r, p = of->p, k = m * p, code = DL_OK, iter = 0, status;
+	of_ctx c = {d, C.v, p, NULL, NULL, NULL};
+	gsl_multimin_fminimizer *mn = NULL;
+	gsl_vector *x = NULL, *step = NULL;
+	double f0, best;
+	(void)A;
+	if (of->status != DL_SMC_OF_OK && of->status != DL_SMC_OF_ROWSPACE)
+		return dl_err_set(e, DL_EDATA, "no surface on the outputs: %s", of->msg);
+	c.w = malloc((2 * (size_t)m * n + (size_t)m * m + (size_t)m * r + (size_t)r * r + (size_t)m * n) * sizeof *c.w);
+	c.piv = malloc((size_t)m * sizeof *c.piv);
+	c.ev = malloc((size_t)r * sizeof *c.ev);
+	x = gsl_vector_alloc(k);
+	step = gsl_vector_alloc(k);
+	mn = gsl_multimin_fminimizer_alloc(gsl_multimin_fminimizer_nmsimplex2, k);
+	if (!c.w || !c.piv || !c.ev || !x || !step || !mn) {
+		code = dl_err_set(e, DL_ENOMEM, "out of memory for the output surface");
+		goto out;
+	}
+	/* start: the least-squares G of the full-state surface, steps of a
+	 * tenth of its size in every entry (the objective is invariant to G's
+	 * scale for m = 1, so one direction is flat: harmless to the simplex) */
+	double gmax = dl_mat_maxabs(m, p, of->G);
+	for (int i = 0; i < k; i++) {
+		gsl_vector_set(x, i, of->G[i]);
+		gsl_vector_set(step, i, 0.1 * (gmax > 0 ? gmax : 1));
+	}
+	gsl_multimin_function F = {output_abscissa, (size_t)k, &c};
+	/* the output surface nearest the full-state one (least squares) when
+	 * its sliding motion is stable; else the simplex, stopped as soon as
+	 * the abscissa is below the full-state design's (a surface as stable
+	 * as the LQR's, no more: pushing further drives G to extreme entries
+	 * whose input gain S dB_N(t) changes sign over the period) */
+	f0 = output_abscissa(x, &c);
+	best = f0;
+	if (!(f0 < 0)) {
+		double target = d->max_re_pole;
+		gsl_multimin_fminimizer_set(mn, &F, x, step);
+		do {
+			iter++;
+			if ((status = gsl_multimin_fminimizer_iterate(mn)))
+				break;
+			status = gsl_multimin_test_size(gsl_multimin_fminimizer_size(mn), OF_SIZE_TOL * gmax);
+		} while (status == GSL_CONTINUE && iter < OF_MAX_ITER && !(mn->fval < target));
+		best = mn->fval;
+		gsl_vector_memcpy(x, mn->x);
+	}
+	if (!(best < 0)) {
+		code = dl_err_set(e, DL_EDATA, "no surface on the outputs found with a stable sliding motion: the best spectral "
+		                  "abscissa over G is %.6g (from %.6g at the least-squares G, %d simplex iterations)", best, f0,
+		                  iter);
+		goto out;
+	}
+	{	/* the surface: S = (G C B)^-1 G C, K, poles */
+		double *gc = c.w, *sb = c.w + 2 * (size_t)m * n + (size_t)m * m + (size_t)m * r + (size_t)r * r;
+		double *M = c.w + 2 * (size_t)m * n + (size_t)m * m + (size_t)m * r;
+		const double *G = x->data;
+		dl_mat_mul(m, n, p, 1, G, 0, C.v, 0, 0, gc);
+		dl_mat_mul(m, m, n, 1, gc, 0, B.v, 0, 0, sb);
+		memcpy(d->S, gc, (size_t)m * n * sizeof *d->S);
+		memcpy(of->G, G, (size_t)m * p * sizeof *of->G);
+		if (dl_eig_solve(m, n, sb, d->S, c.piv) != 0) {
+			code = dl_err_set(e, DL_ENUM, "the output surface's G C B_N is singular");
+			goto out;
+		}
+		dl_mat_mul(m, m, n, 1, gc, 0, B.v, 0, 0, sb);
+		if (dl_eig_solve(m, p, sb, of->G, c.piv) != 0) {
+			code = dl_err_set(e, DL_ENUM, "the output surface's G C B_N is singular");
+			goto out;
+		}
+		if (output_gain(&c, of->G, d->K) != 0) {
+			code = dl_err_set(e, DL_ENUM, "the output surface's G C T2' is singular");
+			goto out;
+		}
+		memcpy(M, d->A11, (size_t)r * r * sizeof *M);
+		dl_mat_mul(r, r, m, -1, d->A12, 0, d->K, 0, 1, M);
+		if ((code = dl_eig_general(r, M, d->poles, NULL, e)) != DL_OK)
+			goto out;
+		d->max_re_pole = -INFINITY;
+		for (int i = 0; i < r; i++)
+			d->max_re_pole = fmax(d->max_re_pole, creal(d->poles[i]));
+		dl_mat_mul(m, m, n, 1, d->S, 0, B.v, 0, 0, sb);
+		for (int i = 0; i < m; i++)
+			sb[i + (long)i * m] -= 1;
+		d->sb_err = dl_mat_fro(m, m, sb);
+		of->g_resid = 0;
+		of->status = DL_SMC_OF_OK;
+		snprintf(of->msg, sizeof of->msg, "s = G y designed on the outputs: %s; the sliding motion's spectral "
+		         "abscissa %.6g (the full-state surface's least-squares G: %.6g); the %d invariant zeros are among its "
+		         "eigenvalues", iter ? "Nelder-Mead on the abscissa" : "the least-squares G of the full-state surface",
+		         d->max_re_pole, f0, of->nzeros);
+	}
+out:
+	if (mn)
+		gsl_multimin_fminimizer_free(mn);
+	if (x)
+		gsl_vector_free(x);
+	if (step)
+		gsl_vector_free(step);
+	free(c.w);
+	free(c.piv);
+	free(c.ev);
 	return code;
 }

@@ -143,6 +143,21 @@ typedef struct dl_smc_of {
  * Errors: DL_EUSAGE (shapes, d not a design for this n, m), DL_EDATA (C not
  * finite), DL_ENUM, DL_ENOMEM. */
 int dl_smc_output(dl_mat A, dl_mat B, dl_mat C, const dl_smc *d, dl_smc_of *of, dl_err *e);
+
+/* The surface designed on the outputs (docs/smc.md, "Output feedback"),
+ * where dl_smc_output found conditions 1-3 to hold (of->status OK or
+ * ROWSPACE): s = G y with G (m x p) chosen so that the sliding motion,
+ * z1' = (A11 - A12 (G C T2')^-1 G C T1') z1 in the regular form, is as
+ * stable as the outputs allow: its spectral abscissa minimised over G by
+ * GSL's Nelder-Mead simplex (nmsimplex2) from the least-squares G of the
+ * full-state surface (a static output-feedback problem has no closed form;
+ * the invariant zeros stay among the eigenvalues whatever G).  On success
+ * d->S = (G C B_N)^-1 G C (S B_N = I), d->K, d->poles, d->max_re_pole are
+ * the output surface's (d->P stays the full-state LQR's), of->G the
+ * normalised G, of->status OK, of->msg says how it was found.  DL_EDATA
+ * when the conditions fail (of->msg) or no G gives a stable sliding motion
+ * (the best abscissa reported); DL_ENOMEM. */
+int dl_smc_output_design(dl_mat A, dl_mat B, dl_mat C, dl_smc *d, dl_smc_of *of, dl_err *e);
 void dl_smc_of_free(dl_smc_of *of);
 
 #endif

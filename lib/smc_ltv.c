@@ -412,6 +412,9 @@ int dl_smc_ltv_design_run(const dl_ltv *L, const dl_smc_ltv_opts *o, dl_smc_ltv_
 	if (o->C && (code = dl_smc_output(DL_MAT(nx, nx, res->A), DL_MAT(nx, m, res->B), DL_MAT(o->p, nx, o->C), &res->d,
 	                                  &res->of, e)) != DL_OK)
 		return code;
+	if (o->output_surface && (!o->C || (code = dl_smc_output_design(DL_MAT(nx, nx, res->A), DL_MAT(nx, m, res->B),
+	                                                               DL_MAT(o->p, nx, o->C), &res->d, &res->of, e)) != DL_OK))
+		return o->C ? code : dl_err_set(e, DL_EUSAGE, "a surface on the outputs needs the outputs");
 	dl_mat_mul(m, nx, nx, 1, res->d.S, 0, res->A, 0, 0, res->SA);
 	res->nspeed = ns;
 	/* two passes over the speeds: the bounds (which fix k_min), then the

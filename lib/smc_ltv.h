@@ -116,6 +116,7 @@ typedef struct dl_smc_ltv_opts {
 	                          dl_smc_design_state; NULL: q, r */
 	const double *C;       /* outputs y = C x, p x nx column-major; NULL: no output check */
 	int p;
+	int output_surface;    /* 1: the surface designed on the outputs, s = G y (dl_smc_output_design) */
 	const double *omegas;  /* design speeds for the bounds and the Floquet check [rad/s] */
 	int nomega;            /* 0: the stream's own speed only */
 	double Omega;          /* the stream's speed (its header's Omega) */

@@ -2,7 +2,7 @@
  * 7.5) designed on a periodic linear model with an input.
  *
  * Synopsis
- *   smc-design [--q LIST] [--r R | --q-state LIST] [--outputs LIST] [--omega-range LO:HI]
+ *   smc-design [--q LIST] [--r R | --q-state LIST] [--outputs LIST] [--surface state|output] [--omega-range LO:HI]
  *              [--omega-points N] [--sigma S] [--eps E] [--gamma G]
  *              [--delta-hat0 D] [--times N] [--digits N] [-o FILE] [FILE]
  *
@@ -24,7 +24,8 @@
  *   multipliers (lib/floquet.h), stable when max |mu| < 1.
  *   Output check for y = C x (--outputs; default the seed's sensors, the
  *   input angle and speed and the lateral angle and rate): rank C B_N,
- *   invariant zeros, S = G C.
+ *   invariant zeros, S = G C; --surface output designs s = G y on the
+ *   outputs instead (lib/smc.h dl_smc_output_design).
  *
  * Output: the design stream (docs/smc.md): header keys design = smc, the
  * matrices (row-major lists) smc.A, smc.B_N, smc.T, smc.K, smc.S, smc.SA,
@@ -69,6 +70,8 @@ static void usage(FILE *f)
 	        "                          need weights > 0\n"
 	        "  --outputs LIST          measured states for the output-feedback check, of phi, dphi, delta,\n"
 	        "                          ddelta, twist, dtwist (default phi,dphi,delta,ddelta: the seed's)\n"
+	        "  --surface state|output  the LQR's full-state surface (default), or s = G y designed on the\n"
+	        "                          outputs (needs rank C B_N = m and stable invariant zeros)\n"
 	        "  --omega-range LO:HI     design speeds for the bounds and the Floquet check [rad/s]\n"
 	        "                          (default: the stream's own speed)\n"
 	        "  --omega-points N        speeds in the range, equispaced (default 5)\n"
@@ -84,7 +87,7 @@ static void usage(FILE *f)
 	        "Example: linearize -p datasets/params/supercritical.par --omega 300 --drive torque | smc-design\n");
 }
 
-enum { O_Q = 256, O_R, O_QX, O_OUTPUTS, O_RANGE, O_POINTS, O_SIGMA, O_EPS, O_GAMMA, O_DHAT, O_TIMES, O_DIGITS, O_LAMBDA };
+enum { O_Q = 256, O_R, O_QX, O_SURFACE, O_OUTPUTS, O_RANGE, O_POINTS, O_SIGMA, O_EPS, O_GAMMA, O_DHAT, O_TIMES, O_DIGITS, O_LAMBDA };
 
 static int option(int c, const char *arg, void *ctx, dl_err *e)
 {
@@ -94,6 +97,10 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 	case O_R: return dl_cli_list("r", arg, 0, o->r, MAXL, &o->nr, e) == 0 ? 1 : -1;
 	case O_QX: return dl_cli_list("q-state", arg, 0, o->qx, MAXL, &o->nqx, e) == 0 ? 1 : -1;
 	case O_OUTPUTS: o->outputs = arg; return 1;
+	case O_SURFACE: {
+		static const char *const surf[] = {"state", "output", NULL};
+		return dl_cli_choice("surface", arg, surf, &o->so.output_surface, e) == 0 ? 1 : -1;
+	}
 	case O_RANGE: return (o->have_range = dl_cli_interval("omega-range", arg, 0, &o->lo, &o->hi, e) == 0) ? 1 : -1;
 	case O_POINTS: return dl_cli_int("omega-points", arg, 1, 64, &o->npoints, e) == 0 ? 1 : -1;
 	case O_SIGMA: return dl_cli_positive("sigma", arg, &o->so.sigma, 1, e) == 0 ? 1 : -1;
@@ -113,7 +120,7 @@ static int option(int c, const char *arg, void *ctx, dl_err *e)
 }
 
 static const struct option longopts[] = {
-	{"q", 1, 0, O_Q}, {"r", 1, 0, O_R}, {"q-state", 1, 0, O_QX}, {"outputs", 1, 0, O_OUTPUTS}, {"omega-range", 1, 0, O_RANGE},
+	{"q", 1, 0, O_Q}, {"r", 1, 0, O_R}, {"q-state", 1, 0, O_QX}, {"surface", 1, 0, O_SURFACE}, {"outputs", 1, 0, O_OUTPUTS}, {"omega-range", 1, 0, O_RANGE},
 	{"omega-points", 1, 0, O_POINTS}, {"sigma", 1, 0, O_SIGMA}, {"eps", 1, 0, O_EPS}, {"gamma", 1, 0, O_GAMMA}, {"lambda", 1, 0, O_LAMBDA},
 	{"delta-hat0", 1, 0, O_DHAT}, {"times", 1, 0, O_TIMES}, {"digits", 1, 0, O_DIGITS}, {"output", 1, 0, 'o'},
 	DL_CLI_LONGOPTS, {0, 0, 0, 0}};
@@ -168,6 +175,8 @@ static void write_design(dl_writer *w, const options *o, const dl_ltv *L, const 
 	dl_writer_meta_double(w, "reach.k_min", D->k_min);
 	dl_writer_meta(w, "reach.law", "u = -lambda s - k sat(s/eps), k = (alpha1 + alpha2 dhat)/L + sigma, "
 	               "dhat' = gamma max(|s| - eps, 0)");
+	dl_writer_meta(w, "surface", "%s", o->so.output_surface ? "output: s = G y, designed on the outputs"
+	                                                        : "state: s = S x from the reduced LQR");
 	dl_writer_meta(w, "output.names", "%s", o->outputs ? o->outputs : dl_smc_ltv_default_outputs(D->n));
 	dl_writer_meta(w, "output.status", "%s", D->of.status == DL_SMC_OF_OK ? "ok" : "fails");
 	dl_writer_meta(w, "output.check", "%s", D->of.msg);

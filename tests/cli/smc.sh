@@ -89,6 +89,18 @@ t_run "--q-state on the angles only" 1 "Q22 = T2 Q_x T2' is singular" "$B/smc-de
 "$B/smc-design" --q-state 10,1,1,1,1,1 --omega-range 20:420 --omega-points 5 "$T_TMP/dc35.f" 2>/dev/null >"$T_TMP/d35"
 awk '/^# closed_loop.stable = / { st = $4 } !/^#/ && NF { n++; if ($8 > m) m = $8 } END { exit !(st == "yes" && n == 5 && m < 0.99) }' "$T_TMP/d35"
 t_ok $? "dc, 35 deg: --q-state 10,1,1,1,1,1 Floquet-stable at 20..420 rad/s (max |mu| < 0.99)"
+# the surface designed on the seed's sensors (phi, dphi, delta, ddelta)
+"$B/smc-design" --surface output --omega-range 20:420 --omega-points 5 "$T_TMP/dc35.f" >"$T_TMP/dout" 2>"$T_TMP/dout.err"
+t_ok $? "--surface output on the 35-degree voltage design"
+awk '/^# smc.S = / { ok = ($6 == 0 && $9 == 0 && $4 != 0 && $5 != 0 && $7 != 0 && $8 != 0) }
+	/^# output.status = / { st = $4 } /^# closed_loop.stable = / { cl = $4 } /^# output.G = / { ng = NF - 3 }
+	END { exit !(ok && st == "ok" && cl == "yes" && ng == 4) }' "$T_TMP/dout" && [ ! -s "$T_TMP/dout.err" ]
+t_ok $? "output surface: no twist columns in S, G of 4 sensors, Floquet-stable at every design speed (the full-state one is not), stderr silent"
+"$B/simulate" -p "$P" --set delta0_deg=35 --drive smc-dc --design "$T_TMP/dout" --set Vmax=320 --method cvode-bdf \
+	--ref-start 200 --t-end 2 --rate 10 --rtol 1e-7 >"$T_TMP/sout" 2>"$T_TMP/err"
+t_ok $? "simulate --drive smc-dc with the output surface"
+t_run "--surface output without usable outputs" 1 "no surface on the outputs" "$B/smc-design" --surface output --outputs dphi "$T_TMP/t.f"
+t_run "--surface other" 2 "--surface other: want state or output" "$B/smc-design" --surface other "$T_TMP/t.f"
 t_run "an output that is not a state" 2 "'speed' is not a state" "$B/smc-design" --outputs phi,speed "$T_TMP/t.f"
 
 # ---- simulate --drive smc ----

@@ -276,6 +276,42 @@ static void output_checks(void)
 		ok(dl_smc_output(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(2, 4, C), &d, &of, &e) == DL_OK &&
 		   of.status == DL_SMC_OF_ROWSPACE && of.nzeros == 2 && of.zero_max_re < 0,
 		   "y = (x1, v1): conditions hold, S is not G C: %s", of.msg);
+		/* designed on the outputs: S = G C (no x2, v2 columns), S B = 1, the
+		 * zeros of m2 s^2 + c s + k among the sliding poles, all stable */
+		double complex zw[2];
+		int used[4] = { 0 };
+		memcpy(zw, of.zeros, sizeof zw);
+		dl_smc od = d;
+		double S0[4], K0[3];
+		double complex P0[3];
+		memcpy(S0, d.S, sizeof S0);
+		memcpy(K0, d.K, sizeof K0);
+		memcpy(P0, d.poles, sizeof P0);
+		int c = dl_smc_output_design(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(2, 4, C), &od, &of, &e);
+		ok(c == DL_OK && of.status == DL_SMC_OF_OK && od.S[1] == 0 && od.S[3] == 0 && od.sb_err < 1e-14 &&
+		   match(od.poles, 3, zw, 2, used) < 1e-8 && od.max_re_pole < 0,
+		   "y = (x1, v1): s = G y designed on the outputs, S = G C, S B = 1, the zeros among the poles, "
+		   "max Re %.6g (%s)", od.max_re_pole, c == DL_OK ? of.msg : e.msg);
+		dl_smc_of_free(&of);
+		/* a full-state surface whose projection slides unstably (s = v1 - x1:
+		 * x1' = x1): the simplex must find a stable G */
+		double Sbad[4] = { -1, 0, 1, 0 };
+		memcpy(d.S, Sbad, sizeof Sbad);
+		dl_smc_output(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(2, 4, C), &d, &of, &e);
+		c = dl_smc_output_design(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(2, 4, C), &d, &of, &e);
+		ok(c == DL_OK && strstr(of.msg, "Nelder-Mead") && strstr(of.msg, "least-squares G: 1") && d.max_re_pole < 0 &&
+		   d.S[1] == 0 && d.S[3] == 0, "from an unstable projection (abscissa 1): the simplex finds max Re %.6g (%s)",
+		   d.max_re_pole, c == DL_OK ? of.msg : e.msg);
+		dl_smc_of_free(&of);
+		memcpy(d.S, S0, sizeof S0);
+		memcpy(d.K, K0, sizeof K0);
+		memcpy(d.poles, P0, sizeof P0);
+	}
+	{
+		double C[4] = { 0, 0, 1, 0 };  /* v1 alone: a zero at s = 0 */
+		dl_smc_output(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(1, 4, C), &d, &of, &e);
+		ok(dl_smc_output_design(DL_MAT(4, 4, A), DL_MAT(4, 1, B), DL_MAT(1, 4, C), &d, &of, &e) == DL_EDATA &&
+		   strstr(e.msg, "no surface on the outputs") != NULL, "y = v1: no output surface: %s", e.msg);
 		dl_smc_of_free(&of);
 	}
 	{
