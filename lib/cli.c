@@ -73,15 +73,25 @@ int dl_cli_int(const char *name, const char *arg, int lo, int hi, int *v, dl_err
 
 int dl_cli_digits(const char *arg, int *digits, dl_err *e) { return dl_cli_int("digits", arg, 1, 17, digits, e); }
 
+/* The number in the len characters at p (a list item, a side of LO:HI):
+ * 0, or -1 when malformed or too long to be a number. */
+static int token_double(const char *p, size_t len, double *v)
+{
+	char tok[64];
+	if (len >= sizeof tok)
+		return -1;
+	memcpy(tok, p, len);
+	tok[len] = '\0';
+	return dl_parse_double(tok, v);
+}
+
 int dl_cli_list(const char *name, const char *arg, double lo, double *v, int max, int *n, dl_err *e)
 {
 	const char *p = arg;
 	*n = 0;
 	for (;;) {
-		char tok[64];
 		size_t len = strcspn(p, ",");
-		if (*n == max || len >= sizeof tok || (memcpy(tok, p, len), tok[len] = '\0', dl_parse_double(tok, &v[*n])) != 0 ||
-		    !(v[*n] >= lo))
+		if (*n == max || token_double(p, len, &v[*n]) != 0 || !(v[*n] >= lo))
 			return dl_err_set(e, DL_EUSAGE, "--%s '%s': want 1 to %d numbers >= %g, comma-separated", name, arg,
 			                  max, lo), -1;
 		++*n;
@@ -93,12 +103,9 @@ int dl_cli_list(const char *name, const char *arg, double lo, double *v, int max
 
 int dl_cli_interval(const char *name, const char *arg, double lo_min, double *lo, double *hi, dl_err *e)
 {
-	char a[64], b[64];
 	const char *colon = strchr(arg, ':');
-	size_t la = colon ? (size_t)(colon - arg) : 0;
-	if (!colon || la >= sizeof a || strlen(colon + 1) >= sizeof b ||
-	    (memcpy(a, arg, la), a[la] = '\0', snprintf(b, sizeof b, "%s", colon + 1), dl_parse_double(a, lo)) != 0 ||
-	    dl_parse_double(b, hi) != 0 || !(*lo > lo_min && *hi >= *lo))
+	if (!colon || token_double(arg, (size_t)(colon - arg), lo) != 0 || token_double(colon + 1, strlen(colon + 1), hi) != 0 ||
+	    !(*lo > lo_min && *hi >= *lo))
 		return dl_err_set(e, DL_EUSAGE, "--%s '%s': want LO:HI with %g < LO <= HI", name, arg, lo_min), -1;
 	return 0;
 }

@@ -16,6 +16,15 @@
  * FLOOR_TOL times the target that no longer halves is converged. */
 #define FLOOR_TOL 10
 
+/* max_i |f_i|: the scaled residual's size */
+static double max_abs(const gsl_vector *f)
+{
+	double r = 0;
+	for (size_t i = 0; i < f->size; i++)
+		r = fmax(r, fabs(gsl_vector_get(f, i)));
+	return r;
+}
+
 /* Largest sizes: y = (q, qd), the sensitivity S of y to (y(0), Tm). */
 #define NY (2 * DL_MAX_DOF)
 #define NP (NY + 1)
@@ -250,7 +259,7 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 	{
 		double rlast = INFINITY;
 		do {
-			double r = 0;
+			double r;
 			iter++;
 			status = gsl_multiroot_fdfsolver_iterate(sol);
 			if (status)
@@ -260,17 +269,14 @@ int dl_orbit_find_from(const dl_model *m, double Omega, int ns, const dl_orbit *
 			 * FLOOR_TOL of the target and no longer halving, more
 			 * iterations only wander in the noise (hybridsj would take
 			 * ten of them to say "no progress") */
-			for (int i = 0; i < N; i++)
-				r = fmax(r, fabs(gsl_vector_get(sol->f, i)));
+			r = max_abs(sol->f);
 			if (status == GSL_CONTINUE && r < FLOOR_TOL * opts->tol && r > 0.5 * rlast)
 				status = GSL_SUCCESS;
 			rlast = r;
 		} while (status == GSL_CONTINUE && iter < opts->max_iter);
 	}
 	{
-		double rmax = 0;
-		for (int i = 0; i < N; i++)
-			rmax = fmax(rmax, fabs(gsl_vector_get(sol->f, i)));
+		double rmax = max_abs(sol->f);
 		o->residual = rmax;
 		/* stalled at the noise floor, or at the iteration limit (orbit.h);
 		 * or a trial step whose period failed (GSL_EBADFUNC: hybridsj keeps
@@ -357,6 +363,8 @@ int dl_orbit_predict(const dl_orbit *a, const dl_orbit *b, double Omega, dl_orbi
 {
 	int n = a->n, sec = b && b->q && b->n == n && b->Omega != a->Omega;
 	double w = sec ? (Omega - a->Omega) / (a->Omega - b->Omega) : 0;
+	if (!sec)
+		b = a;  /* w (a - b) = 0: a's copy */
 	memset(g, 0, sizeof *g);
 	if (!(g->q = malloc(3 * (size_t)n * sizeof *g->q)))
 		return dl_err_set(e, DL_ENOMEM, "orbit: out of memory");
@@ -366,10 +374,10 @@ int dl_orbit_predict(const dl_orbit *a, const dl_orbit *b, double Omega, dl_orbi
 	g->ns = 1;
 	g->Omega = sec ? Omega : a->Omega;  /* without a secant, find_from scales a's rates */
 	g->T = M_PI / g->Omega;
-	g->Tm = a->Tm + (sec ? w * (a->Tm - b->Tm) : 0);
+	g->Tm = a->Tm + w * (a->Tm - b->Tm);
 	for (int i = 0; i < n; i++) {
-		g->q[i] = a->q[i] + (sec ? w * (a->q[i] - b->q[i]) : 0);
-		g->qd[i] = a->qd[i] + (sec ? w * (a->qd[i] - b->qd[i]) : 0);
+		g->q[i] = a->q[i] + w * (a->q[i] - b->q[i]);
+		g->qd[i] = a->qd[i] + w * (a->qd[i] - b->qd[i]);
 		g->qdd[i] = 0;
 	}
 	return DL_OK;

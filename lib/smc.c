@@ -492,7 +492,7 @@ typedef struct {
 	const dl_smc *d;
 	const double *C;  /* p x n */
 	int p;
-	double *w;        /* scratch: GC (m x n), GCT' (m x n), M (r x r), piv */
+	double *w;        /* scratch: GC (m x n), GCT' (m x n), G C T2' (m x m), K (m x r), M (r x r), m x n */
 	int *piv;
 	double _Complex *ev;
 } of_ctx;
@@ -512,21 +512,29 @@ static int output_gain(const of_ctx *c, const double *G, double *K)
 	return dl_eig_solve(m, r, s2, K, c->piv) != 0 ? -1 : 0;
 }
 
-static double output_abscissa(const gsl_vector *x, void *par)
+/* The sliding motion of s = G C x: K = K_G, its eigenvalues eig(A11 - A12
+ * K) into ev (r) and their largest real part; +inf when G C T2' is
+ * singular or the eigenvalues fail. */
+static double sliding_poles(const of_ctx *c, const double *G, double *K, double _Complex *ev)
 {
-	const of_ctx *c = par;
 	const dl_smc *d = c->d;
 	int m = d->m, r = d->r;
-	double *K = c->w + 2 * (size_t)m * d->n + (size_t)m * m, *M = K + (size_t)m * r, a = -INFINITY;
-	if (output_gain(c, x->data, K) != 0)
+	double *M = c->w + 2 * (size_t)m * d->n + (size_t)m * m + (size_t)m * r, a = -INFINITY;
+	if (output_gain(c, G, K) != 0)
 		return GSL_POSINF;
 	memcpy(M, d->A11, (size_t)r * r * sizeof *M);
 	dl_mat_mul(r, r, m, -1, d->A12, 0, K, 0, 1, M);
-	if (dl_eig_general(r, M, c->ev, NULL, NULL) != DL_OK)
+	if (dl_eig_general(r, M, ev, NULL, NULL) != DL_OK)
 		return GSL_POSINF;
 	for (int i = 0; i < r; i++)
-		a = fmax(a, creal(c->ev[i]));
+		a = fmax(a, creal(ev[i]));
 	return isfinite(a) ? a : GSL_POSINF;
+}
+
+static double output_abscissa(const gsl_vector *x, void *par)
+{
+	const of_ctx *c = par;
+	return sliding_poles(c, x->data, c->w + 2 * (size_t)c->d->m * c->d->n + (size_t)c->d->m * c->d->m, c->ev);
 }
 
 int dl_smc_output_design(dl_mat A, dl_mat B, dl_mat C, dl_smc *d, dl_smc_of *of, dl_err *e)
@@ -583,34 +591,20 @@ int dl_smc_output_design(dl_mat A, dl_mat B, dl_mat C, dl_smc *d, dl_smc_of *of,
 		                  iter);
 		goto out;
 	}
-	{	/* the surface: S = (G C B)^-1 G C, K, poles */
+	{	/* the surface: G normalised by (G C B)^-1, S = G C (S B = I), K, poles */
 		double *gc = c.w, *sb = c.w + 2 * (size_t)m * n + (size_t)m * m + (size_t)m * r + (size_t)r * r;
-		double *M = c.w + 2 * (size_t)m * n + (size_t)m * m + (size_t)m * r;
-		const double *G = x->data;
-		dl_mat_mul(m, n, p, 1, G, 0, C.v, 0, 0, gc);
-		dl_mat_mul(m, m, n, 1, gc, 0, B.v, 0, 0, sb);
-		memcpy(d->S, gc, (size_t)m * n * sizeof *d->S);
-		memcpy(of->G, G, (size_t)m * p * sizeof *of->G);
-		if (dl_eig_solve(m, n, sb, d->S, c.piv) != 0) {
-			code = dl_err_set(e, DL_ENUM, "the output surface's G C B_N is singular");
-			goto out;
-		}
+		memcpy(of->G, x->data, (size_t)m * p * sizeof *of->G);
+		dl_mat_mul(m, n, p, 1, of->G, 0, C.v, 0, 0, gc);
 		dl_mat_mul(m, m, n, 1, gc, 0, B.v, 0, 0, sb);
 		if (dl_eig_solve(m, p, sb, of->G, c.piv) != 0) {
 			code = dl_err_set(e, DL_ENUM, "the output surface's G C B_N is singular");
 			goto out;
 		}
-		if (output_gain(&c, of->G, d->K) != 0) {
-			code = dl_err_set(e, DL_ENUM, "the output surface's G C T2' is singular");
+		dl_mat_mul(m, n, p, 1, of->G, 0, C.v, 0, 0, d->S);
+		if (!isfinite(d->max_re_pole = sliding_poles(&c, of->G, d->K, d->poles))) {
+			code = dl_err_set(e, DL_ENUM, "the output surface's sliding motion: G C T2' singular or no eigenvalues");
 			goto out;
 		}
-		memcpy(M, d->A11, (size_t)r * r * sizeof *M);
-		dl_mat_mul(r, r, m, -1, d->A12, 0, d->K, 0, 1, M);
-		if ((code = dl_eig_general(r, M, d->poles, NULL, e)) != DL_OK)
-			goto out;
-		d->max_re_pole = -INFINITY;
-		for (int i = 0; i < r; i++)
-			d->max_re_pole = fmax(d->max_re_pole, creal(d->poles[i]));
 		dl_mat_mul(m, m, n, 1, d->S, 0, B.v, 0, 0, sb);
 		for (int i = 0; i < m; i++)
 			sb[i + (long)i * m] -= 1;
